@@ -1,0 +1,162 @@
+// fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
+// SPDX-License-Identifier: MIT
+//
+// The stick zone of the worn flat contact: size alpha = b/a and eccentricity eps = e/a from the
+// tangential force coefficient tau = Q/(fP) and the dissimilarity beta/f, in closed form
+// (eqns 10a + 12 solved exactly; docs/theory.md, "Stick zone").
+//
+//   alpha = sqrt(1 - tau^2) / cosh(gamma/2),   eps = tau tanh(gamma/2),
+//   gamma = pi (beta/f + eps2/(f p0 A))   [modified eqn (10a)].
+//
+// Coordinates. The paper measures x from the stick-zone centre (contact [-a+e, a+e], leading
+// edge x = -a+e). This library's public functions take the pad-centred xi = (x - e)/a, contact
+// [-1, 1], stick zone [-alpha - eps, alpha - eps], leading edge xi = -1.
+#ifndef FRETTING_STICK_ZONE_HPP
+#define FRETTING_STICK_ZONE_HPP
+
+#include <fretting/error.hpp>
+
+#include <cmath>
+
+namespace fretting {
+
+/// Slip regime of a contact.
+enum class regime {
+    partial_slip,  ///< |tau| < 1: a stick zone of size 2b > 0 (or complete stick at tau = 0, beta =
+                   ///< 0)
+    full_slip      ///< |tau| = 1: the verge of sliding; the stick zone shrinks to the point x = 0
+};
+
+/// The solved stick zone of one contact, in normalised form. Produced by solve_stick_zone();
+/// the derived members are what the shear and slip closed forms need, computed once.
+template <class Real = double>
+struct stick_zone {
+    Real tau;     ///< tangential force coefficient q0/(f p0) = Q/(f P), signed, |tau| <= 1
+    Real lambda;  ///< effective dissimilarity beta/f + eps2/(f p0 A) (eqn 10a's right side / pi)
+    Real alpha;   ///< stick-zone half-size b/a, in [0, 1]
+    Real eps;     ///< eccentricity e/a (signed), |eps| <= 1 - alpha
+
+    // ---- derived: the positive problem |tau| (a negative Q is the mirror image xi -> -xi of
+    //      the problem with |Q| and the same beta, with shear and slip negated) ----
+    Real sign;     ///< +1 for tau >= 0, -1 for tau < 0
+    Real eps_pos;  ///< eccentricity of the positive problem, |tau| tanh(gamma/2)
+    Real r1;  ///< alpha / x-, x- = 1 - eps_pos + sqrt((1 - eps_pos)^2 - alpha^2); 0 at full slip
+    Real r2;  ///< alpha / x+, x+ = 1 + eps_pos + sqrt((1 + eps_pos)^2 - alpha^2); 0 at full slip
+    Real one_minus_tau;  ///< 1 - |tau|, exact for the input
+
+    /// The regime: full slip at |tau| = 1, partial slip otherwise.
+    fretting::regime kind() const {
+        return one_minus_tau == Real(0) ? regime::full_slip : regime::partial_slip;
+    }
+    /// Pad-centred lower end of the stick zone, xi = -alpha - eps.
+    Real lower() const { return -alpha - eps; }
+    /// Pad-centred upper end of the stick zone, xi = alpha - eps.
+    Real upper() const { return alpha - eps; }
+};
+
+namespace detail {
+template <class Real>
+Real check_lambda(const char* function, const Real& beta_over_f, const Real& bulk_term) {
+    require_finite(function, "beta_over_f", beta_over_f);
+    require_finite(function, "bulk_term", bulk_term);
+    const Real lambda = beta_over_f + bulk_term;
+    using std::abs;
+    using std::tanh;
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    // With tanh(pi |lambda| / 2) == 1 in this precision the full-slip stick point lies on a
+    // contact edge, where the edge slip is unbounded: outside what the type can represent.
+    require(abs(tanh(pi * lambda / Real(2))) < Real(1), function, "beta_over_f + bulk_term", lambda,
+            "|beta/f + eps2/(f p0 A)| small enough that tanh(pi |.| / 2) < 1 in this precision",
+            "the full-slip stick point would lie on a contact edge");
+    return lambda;
+}
+}  // namespace detail
+
+/// Smallest |tau| for which the paper's solution exists at this dissimilarity:
+/// tanh(pi |beta/f + bulk_term| / 2). At equality the stick zone touches a contact edge.
+template <class Real>
+Real validity_limit(Real beta_over_f, Real bulk_term = Real(0)) {
+    const Real lambda = detail::check_lambda("fretting::validity_limit", beta_over_f, bulk_term);
+    using std::abs;
+    using std::tanh;
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    return tanh(pi * abs(lambda) / Real(2));
+}
+
+/// Eqn (10b): eccentricity eps0 = e/a of the stick point at full slip (alpha = 0, Q = fP > 0):
+/// (exp(gamma) - 1)/(exp(gamma) + 1) = tanh(gamma/2).
+template <class Real>
+Real full_slip_eccentricity(Real beta_over_f, Real bulk_term = Real(0)) {
+    const Real lambda =
+        detail::check_lambda("fretting::full_slip_eccentricity", beta_over_f, bulk_term);
+    using std::tanh;
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    return tanh(pi * lambda / Real(2));
+}
+
+/// Stick zone from tau = Q/(fP) (signed) and beta/f, with the optional bulk-strain term
+/// eps2/(f p0 A) of the modified eqn (10a). Exact solution of eqns (10a) + (12).
+///
+/// Throws input_error for NaN or infinite input, |tau| > 1 (the pad slides), and
+/// |tau| < validity_limit(beta_over_f, bulk_term) (the stick zone would reach a contact edge).
+template <class Real>
+stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = Real(0)) {
+    constexpr const char* fn = "fretting::solve_stick_zone";
+    detail::require_finite(fn, "tau", tau);
+    const Real lambda = detail::check_lambda(fn, beta_over_f, bulk_term);
+    using std::abs;
+    using std::cosh;
+    using std::exp;
+    using std::sqrt;
+    using std::tanh;
+    const Real one(1), two(2);
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real t = abs(tau);
+    detail::require(t <= one, fn, "tau", tau, "-1 <= tau <= 1",
+                    "the pad slides: |Q| cannot exceed fP");
+    const Real half_gamma = pi * lambda / two;
+    const Real limit = abs(tanh(half_gamma));
+    detail::require(t >= limit, fn, "tau", tau,
+                    "|tau| >= tanh(pi |beta/f + eps2/(f p0 A)| / 2) = validity_limit()",
+                    "the stick zone would reach a contact edge: outside this model");
+    stick_zone<Real> s{};
+    s.tau = tau;
+    s.lambda = lambda;
+    s.sign = tau < Real(0) ? -one : one;
+    s.one_minus_tau = one - t;
+    s.alpha = sqrt(s.one_minus_tau * (one + t)) / cosh(half_gamma);  // eqns (10a) + (12)
+    s.eps_pos = t * tanh(half_gamma);
+    s.eps = s.sign * s.eps_pos;
+    // x-/alpha = exp(sigma - gamma/2), x+/alpha = exp(sigma + gamma/2), tanh(sigma) = |tau|:
+    // alpha/x-+ = sqrt((1 - |tau|)/(1 + |tau|)) exp(+-gamma/2).
+    const Real root = sqrt(s.one_minus_tau / (one + t));
+    s.r1 = root * exp(half_gamma);
+    s.r2 = root * exp(-half_gamma);
+    return s;
+}
+
+/// Residual of eqn (10a) for any (alpha, eps): ln(x+/x-) - pi (beta/f + bulk_term).
+/// Zero for the solved stick zone (of the positive problem); needs alpha in [0, 1] and
+/// |eps| <= 1 - alpha.
+template <class Real>
+Real consistency_residual(Real alpha, Real eps, Real beta_over_f, Real bulk_term = Real(0)) {
+    constexpr const char* fn = "fretting::consistency_residual";
+    detail::require(detail::is_finite(alpha) && alpha >= Real(0) && alpha <= Real(1), fn, "alpha",
+                    alpha, "0 <= alpha <= 1");
+    using std::abs;
+    using std::log;
+    using std::sqrt;
+    detail::require(detail::is_finite(eps) && abs(eps) <= Real(1) - alpha, fn, "eps", eps,
+                    "|eps| <= 1 - alpha", "the stick zone must lie inside the contact");
+    detail::require_finite(fn, "beta_over_f", beta_over_f);
+    detail::require_finite(fn, "bulk_term", bulk_term);
+    const Real one(1);
+    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real xm = (one - eps) + sqrt(((one - eps) - alpha) * ((one - eps) + alpha));
+    const Real xp = (one + eps) + sqrt(((one + eps) - alpha) * ((one + eps) + alpha));
+    return log(xp / xm) - pi * (beta_over_f + bulk_term);
+}
+
+}  // namespace fretting
+
+#endif
