@@ -14,6 +14,7 @@
 #ifndef FRETTING_STICK_ZONE_HPP
 #define FRETTING_STICK_ZONE_HPP
 
+#include <fretting/constants.hpp>
 #include <fretting/error.hpp>
 
 #include <cmath>
@@ -62,11 +63,11 @@ Real check_lambda(const char* function, const Real& beta_over_f, const Real& bul
     const Real lambda = beta_over_f + bulk_term;
     using std::abs;
     using std::tanh;
-    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real pi = fretting::pi<Real>();
     // With tanh(pi |lambda| / 2) == 1 in this precision the full-slip stick point lies on a
     // contact edge, where the edge slip is unbounded: outside what the type can represent.
     require(abs(tanh(pi * lambda / Real(2))) < Real(1), function, "beta_over_f + bulk_term", lambda,
-            "|beta/f + eps2/(f p0 A)| small enough that tanh(pi |.| / 2) < 1 in this precision",
+            "tanh(pi |beta/f + eps2/(f p0 A)| / 2) < 1 in this precision",
             "the full-slip stick point would lie on a contact edge");
     return lambda;
 }
@@ -79,7 +80,7 @@ Real validity_limit(Real beta_over_f, Real bulk_term = Real(0)) {
     const Real lambda = detail::check_lambda("fretting::validity_limit", beta_over_f, bulk_term);
     using std::abs;
     using std::tanh;
-    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real pi = fretting::pi<Real>();
     return tanh(pi * abs(lambda) / Real(2));
 }
 
@@ -90,7 +91,7 @@ Real full_slip_eccentricity(Real beta_over_f, Real bulk_term = Real(0)) {
     const Real lambda =
         detail::check_lambda("fretting::full_slip_eccentricity", beta_over_f, bulk_term);
     using std::tanh;
-    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real pi = fretting::pi<Real>();
     return tanh(pi * lambda / Real(2));
 }
 
@@ -110,7 +111,7 @@ stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = R
     using std::sqrt;
     using std::tanh;
     const Real one(1), two(2);
-    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real pi = fretting::pi<Real>();
     const Real t = abs(tau);
     detail::require(t <= one, fn, "tau", tau, "-1 <= tau <= 1",
                     "the pad slides: |Q| cannot exceed fP");
@@ -151,7 +152,7 @@ Real consistency_residual(Real alpha, Real eps, Real beta_over_f, Real bulk_term
     detail::require_finite(fn, "beta_over_f", beta_over_f);
     detail::require_finite(fn, "bulk_term", bulk_term);
     const Real one(1);
-    const Real pi = Real(3.141592653589793238462643383279502884L);
+    const Real pi = fretting::pi<Real>();
     const Real xm = (one - eps) + sqrt(((one - eps) - alpha) * ((one - eps) + alpha));
     const Real xp = (one + eps) + sqrt(((one + eps) - alpha) * ((one + eps) + alpha));
     return log(xp / xm) - pi * (beta_over_f + bulk_term);
