@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 namespace fretting {
@@ -62,7 +63,7 @@ namespace detail {
 /// Prints a value with the fewest digits (up to max_digits10 of its type) that read back as
 /// the same value: 0.6 rather than 0.59999999999999998.
 template <class Real>
-std::string format_value(const Real& x) {
+std::string format_real(const Real& x) {
     constexpr bool known = std::numeric_limits<Real>::is_specialized;
     constexpr int shortest = known ? std::numeric_limits<Real>::digits10 : 15;
     constexpr int longest = known ? std::numeric_limits<Real>::max_digits10 : 17;
@@ -77,6 +78,15 @@ std::string format_value(const Real& x) {
         if ((is >> back) && back == x) break;  // NaN never compares equal: ends at longest
     }
     return text;
+}
+
+template <class Real>
+std::string format_value(const Real& x) {
+    if constexpr (std::is_integral_v<Real>) {
+        return std::to_string(x);
+    } else {
+        return format_real(x);
+    }
 }
 
 template <class Real>
