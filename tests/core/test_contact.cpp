@@ -1,0 +1,330 @@
+// The dimensional facade fretting::contact: regime, stick zone in metres, shear, slip, worn
+// profile, scaling invariances, negative Q, refusals, from_constants against the material form.
+#include "catch.hpp"
+
+#include <fretting/contact.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+
+using fretting::contact;
+using fretting::material;
+using fretting::plane_state;
+
+namespace {
+const double pi = 3.141592653589793238462643383279502884;
+// Steel pad on aluminium alloy, plane strain: A = 3.4127e-11 1/Pa, beta = -0.1167.
+const material<> steel{210e9, 0.3}, alu{70e9, 0.33};
+const plane_state ps = plane_state::plane_strain;
+// 2a = 1.27 mm, p0 = 100 MPa: P = 2 a p0 = 127 kN/m.
+const double a0 = 0.635e-3, P0 = 2 * a0 * 100e6;
+
+contact<> make(double Q_over_fP, double f, double eps2 = 0.0) {
+    return contact<>(steel, alu, ps, P0, Q_over_fP * f * P0, a0, f, eps2);
+}
+
+template <class F>
+void require_refusal(F&& call, const std::string& parameter, const std::string& words = "") {
+    try {
+        call();
+        FAIL("no input_error thrown");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::contact");
+        CHECK(e.parameter() == parameter);
+        const std::string what = e.what();
+        CHECK(what.find(parameter + " = ") != std::string::npos);
+        if (!words.empty()) CHECK(what.find(words) != std::string::npos);
+    }
+}
+}  // namespace
+
+static_assert(std::is_trivially_copyable<contact<>>::value, "a contact is a plain value");
+static_assert(std::is_trivially_copyable<contact<float>>::value, "a contact is a plain value");
+
+TEST_CASE("inputs, derived constants and the regime", "[contact]") {
+    const contact<> c = make(0.7, 0.6);
+    CHECK(c.A() == Approx(3.41267e-11).epsilon(1e-5));
+    CHECK(c.beta() == Approx(-0.116736).epsilon(1e-5));
+    CHECK(c.p0() == Approx(100e6).epsilon(1e-15));
+    CHECK(c.tau() == Approx(0.7).epsilon(1e-15));
+    CHECK(c.half_width() == a0);
+    CHECK(c.friction() == 0.6);
+    CHECK(c.normal_force() == P0);
+    CHECK(c.tangential_force() == Approx(0.7 * 0.6 * P0).epsilon(1e-15));
+    CHECK(c.beta_over_f() == Approx(c.beta() / 0.6).epsilon(1e-15));
+    CHECK(c.bulk_term() == 0.0);
+    CHECK(c.kind() == fretting::regime::partial_slip);
+    CHECK(make(1.0, 0.6).kind() == fretting::regime::full_slip);
+    CHECK(std::abs(c.consistency_residual()) < 1e-14);
+    CHECK(std::abs(make(-0.7, 0.6).consistency_residual()) < 1e-14);
+    CHECK(std::abs(make(0.9, 0.6, 2e-4).consistency_residual()) < 1e-14);
+}
+
+TEST_CASE("stick zone in metres is the normalised solution times a", "[contact]") {
+    for (double eps2 : {0.0, 1e-4, -2e-4}) {
+        for (double t : {0.45, 0.7, 0.99, -0.8}) {
+            const double f = 0.6;
+            const contact<> c = make(t, f, eps2);
+            const double bulk = eps2 / (f * c.p0() * c.A());
+            const auto s = fretting::solve_stick_zone(t, c.beta() / f, bulk);
+            CHECK(c.bulk_term() == Approx(bulk).epsilon(1e-15));
+            CHECK(c.stick().alpha == Approx(s.alpha).epsilon(1e-14));
+            CHECK(c.stick().eps == Approx(s.eps).margin(1e-15));
+            CHECK(c.stick_lower() == Approx(a0 * s.lower()).epsilon(1e-14));
+            CHECK(c.stick_upper() == Approx(a0 * s.upper()).epsilon(1e-14));
+            CHECK(c.stick_upper() - c.stick_lower() ==
+                  Approx(2 * c.stick_half_size()).epsilon(1e-14));
+            // The paper's origin is the stick-zone centre: the stick zone is |x_paper| <= b.
+            CHECK(c.paper_x(c.stick_lower()) == Approx(-c.stick_half_size()).epsilon(1e-12));
+            CHECK(c.paper_x(c.stick_upper()) == Approx(c.stick_half_size()).epsilon(1e-12));
+            CHECK(c.pad_x(c.paper_x(1e-4)) == Approx(1e-4).epsilon(1e-12));
+            CHECK(c.paper_x(-a0) == Approx(-a0 + c.eccentricity()).epsilon(1e-15));
+        }
+    }
+    // Table 1, row f = 0.625 (beta = -0.11 printed; here the steel/aluminium beta): Q = P/2.
+    const contact<> t1 = contact<>::from_constants(3.4e-11, -0.11, P0, P0 / 2, a0, 0.625);
+    CHECK(t1.stick().alpha == Approx(0.57778).margin(5e-6));
+    CHECK(t1.stick().eps == Approx(-0.21570).margin(5e-6));
+    CHECK(t1.stick_half_size() == Approx(0.57778 * a0).margin(5e-6 * a0));
+}
+
+TEST_CASE("shear: zero outside, f p0 in the slip zones, bounded in the stick zone", "[contact]") {
+    const double f = 0.6;
+    const contact<> c = make(0.7, f);
+    const double fp0 = f * c.p0();
+    CHECK(c.shear(a0 * 1.0001) == 0.0);
+    CHECK(c.shear(-a0 * 1.5) == 0.0);
+    CHECK(c.shear(1.0) == 0.0);
+    CHECK(c.shear(a0) == Approx(fp0).epsilon(1e-15));
+    CHECK(c.shear(-a0) == Approx(fp0).epsilon(1e-15));
+    const double lo = c.stick_lower(), hi = c.stick_upper();
+    for (int i = 0; i <= 20; ++i) {
+        const double xl = -a0 + (lo + a0) * i / 20.0 * 0.999,
+                     xu = a0 - (a0 - hi) * i / 20.0 * 0.999;
+        CHECK(c.shear(xl) == Approx(fp0).epsilon(1e-15));
+        CHECK(c.shear(xu) == Approx(fp0).epsilon(1e-15));
+    }
+    for (int i = 1; i < 50; ++i) {
+        const double x = lo + (hi - lo) * i / 50.0;
+        CHECK(c.shear(x) >= 0.0);
+        CHECK(c.shear(x) < fp0);
+        CHECK(c.shear(x) == Approx(fp0 * fretting::shear(c.stick(), x / a0)).epsilon(1e-15));
+    }
+    // Continuous at the stick-zone ends.
+    CHECK(c.shear(lo) == Approx(fp0).epsilon(1e-6));
+    CHECK(c.shear(hi) == Approx(fp0).epsilon(1e-6));
+    // Equilibrium: the integral of q over the contact is Q (midpoint rule, q is bounded).
+    const int n = 200000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += c.shear(-a0 + 2 * a0 * (i + 0.5) / n);
+    CHECK(sum * 2 * a0 / n == Approx(c.tangential_force()).epsilon(1e-6));
+    // Full slip: q = f p0 everywhere in the contact.
+    const contact<> full = make(1.0, f);
+    for (double x = -a0; x <= a0; x += a0 / 8) CHECK(full.shear(x) == Approx(fp0).epsilon(1e-15));
+}
+
+TEST_CASE("slip: zero in the stick zone, the direction of Q outside, edges", "[contact]") {
+    const double f = 0.6;
+    const contact<> c = make(0.8, f);
+    const double unit = c.A() * f * c.p0() * a0;  // A f p0 a
+    CHECK(c.slip(0.5 * (c.stick_lower() + c.stick_upper())) == 0.0);
+    for (int i = 1; i < 10; ++i) {
+        const double xl = -a0 + (c.stick_lower() + a0) * i / 10.0;
+        const double xu = a0 - (a0 - c.stick_upper()) * i / 10.0;
+        CHECK(c.slip(xl) > 0.0);
+        CHECK(c.slip(xu) > 0.0);
+        CHECK(c.slip(xu) == Approx(unit * fretting::slip(c.stick(), xu / a0)).epsilon(1e-15));
+    }
+    const auto e = c.edge_slip();
+    CHECK(e.leading == Approx(c.slip(-a0)).epsilon(1e-14));
+    CHECK(e.trailing == Approx(c.slip(a0)).epsilon(1e-14));
+    CHECK(c.slip_ratio() ==
+          Approx((e.leading + e.trailing) / c.full_slip_amplitude()).epsilon(1e-12));
+    CHECK(c.slip_ratio() > 0.0);
+    CHECK(c.slip_ratio() < 1.0);
+    // Full slip: the edge-slip sum is delta of eqn (19), and Delta = 1.
+    const contact<> full = make(1.0, f);
+    const auto ef = full.edge_slip();
+    CHECK(ef.leading + ef.trailing == Approx(full.full_slip_amplitude()).epsilon(1e-12));
+    CHECK(full.slip_ratio() == Approx(1.0).epsilon(1e-12));
+    const double eps0 = std::tanh(pi * c.beta() / f / 2);
+    CHECK(full.full_slip_amplitude() ==
+          Approx(2 / pi * f * full.p0() * a0 * full.A() * std::log(4 / (1 - eps0 * eps0)))
+              .epsilon(1e-12));
+}
+
+TEST_CASE("the text's examples: delta ~ 2 um (eqn 19), scar depth ~ 1 um (eqn 3)", "[contact]") {
+    // 2a = 1.27 mm, f p0 = 125 MPa, steel on aluminium (E = 210/70 GPa, nu = 0.3/0.33): at fixed
+    // f p0, delta depends on f only through eps0 = tanh(pi beta / (2f)) of eqn (10b):
+    // 2.62 um at f = 0.5 (p0 = 250 MPa), 2.45 um at f = 1 (p0 = 125 MPa), 2.39 um for f -> inf
+    // (ln 4). The text: "approximately 2 um".
+    for (double f : {0.5, 1.0}) {
+        const double p0 = 125e6 / f;
+        const contact<> c(steel, alu, ps, 2 * a0 * p0, f * 2 * a0 * p0, a0, f);
+        CHECK(c.full_slip_amplitude() > 2.0e-6);
+        CHECK(c.full_slip_amplitude() < 2.7e-6);
+        CHECK(c.full_slip_amplitude() == Approx(f == 0.5 ? 2.6175e-6 : 2.4466e-6).epsilon(1e-3));
+    }
+    // p0 = 100 MPa, f = 0.5: exact depth 1.0885 um.
+    const contact<> w = make(1.0, 0.5);
+    CHECK(w.worn_scar_depth() == Approx(1.08853e-6).epsilon(1e-4));
+    CHECK(w.worn_profile(0.0) == 0.0);
+    CHECK(w.worn_profile_extremum() ==
+          Approx(a0 * std::tanh(pi * w.beta() * 0.5 / 2)).epsilon(1e-14));
+    CHECK(w.worn_profile(a0) ==
+          Approx(w.A() * w.p0() * a0 * (2 * std::log(2.0) / pi - w.beta() * 0.5)).epsilon(1e-14));
+    // The worn profile does not depend on the bulk strain (eqn 1a has no eps2).
+    const contact<> wb = make(1.0, 0.5, 1e-4);
+    CHECK(wb.worn_profile(0.3 * a0) == w.worn_profile(0.3 * a0));
+}
+
+TEST_CASE("scaling invariances", "[contact]") {
+    const double f = 0.55;
+    const contact<> c = make(0.75, f, 1e-4);
+    for (double k : {1e-3, 0.37, 12.0}) {
+        // a -> k a, P -> k P, Q -> k Q: p0 and tau unchanged; lengths scale with k.
+        const contact<> s(steel, alu, ps, k * P0, k * c.tangential_force(), k * a0, f, 1e-4);
+        CHECK(s.p0() == Approx(c.p0()).epsilon(1e-15));
+        CHECK(s.stick().alpha == Approx(c.stick().alpha).epsilon(1e-14));
+        CHECK(s.stick_lower() == Approx(k * c.stick_lower()).epsilon(1e-13));
+        CHECK(s.eccentricity() == Approx(k * c.eccentricity()).epsilon(1e-13));
+        for (double xi : {-1.0, -0.9, -0.3, 0.0, 0.4, 0.95, 1.0}) {
+            CHECK(s.shear(k * xi * a0) == Approx(c.shear(xi * a0)).epsilon(1e-13));
+            CHECK(s.slip(k * xi * a0) == Approx(k * c.slip(xi * a0)).epsilon(1e-12).margin(1e-30));
+            CHECK(s.worn_profile(k * xi * a0) ==
+                  Approx(k * c.worn_profile(xi * a0)).epsilon(1e-12).margin(1e-30));
+        }
+        CHECK(s.worn_scar_depth() == Approx(k * c.worn_scar_depth()).epsilon(1e-14));
+        CHECK(s.full_slip_amplitude() == Approx(k * c.full_slip_amplitude()).epsilon(1e-14));
+        CHECK(s.slip_ratio() == Approx(c.slip_ratio()).epsilon(1e-13));
+        // P, Q, eps2 -> m P, m Q, m eps2 at fixed a: tau and the bulk term unchanged; shear,
+        // slip and depth scale with m.
+        const contact<> m(steel, alu, ps, k * P0, k * c.tangential_force(), a0, f, k * 1e-4);
+        CHECK(m.bulk_term() == Approx(c.bulk_term()).epsilon(1e-14));
+        CHECK(m.stick_upper() == Approx(c.stick_upper()).epsilon(1e-13));
+        CHECK(m.shear(0.2 * a0) == Approx(k * c.shear(0.2 * a0)).epsilon(1e-13));
+        CHECK(m.slip(-a0) == Approx(k * c.slip(-a0)).epsilon(1e-13));
+        CHECK(m.worn_scar_depth() == Approx(k * c.worn_scar_depth()).epsilon(1e-14));
+    }
+}
+
+TEST_CASE("a negative Q is the mirror image", "[contact]") {
+    for (double eps2 : {0.0, 1e-4}) {
+        const contact<> p = make(0.7, 0.6, eps2), n = make(-0.7, 0.6, eps2);
+        CHECK(n.tau() == -p.tau());
+        CHECK(n.stick_lower() == Approx(-p.stick_upper()).epsilon(1e-14));
+        CHECK(n.stick_upper() == Approx(-p.stick_lower()).epsilon(1e-14));
+        CHECK(n.eccentricity() == Approx(-p.eccentricity()).epsilon(1e-14));
+        for (double xi = -1.0; xi <= 1.0; xi += 0.05) {
+            const double x = xi * a0;
+            CHECK(n.shear(-x) == Approx(-p.shear(x)).epsilon(1e-14).margin(1e-6));
+            CHECK(n.slip(-x) == Approx(-p.slip(x)).epsilon(1e-13).margin(1e-22));
+            CHECK(n.worn_profile(-x) == Approx(p.worn_profile(x)).epsilon(1e-14).margin(1e-22));
+        }
+        const auto ep = p.edge_slip(), en = n.edge_slip();
+        CHECK(en.leading == Approx(-ep.trailing).epsilon(1e-14));
+        CHECK(en.trailing == Approx(-ep.leading).epsilon(1e-14));
+        CHECK(n.slip_ratio() == Approx(p.slip_ratio()).epsilon(1e-14));
+        CHECK(n.worn_scar_depth() == p.worn_scar_depth());
+        CHECK(n.worn_profile_extremum() == Approx(-p.worn_profile_extremum()).epsilon(1e-15));
+    }
+}
+
+TEST_CASE("from_constants and the material constructor agree", "[contact]") {
+    for (auto state : {plane_state::plane_strain, plane_state::plane_stress}) {
+        const double A = fretting::compliance_A(steel, alu, state);
+        const double beta = fretting::dundurs_beta(steel, alu, state);
+        const contact<> m(steel, alu, state, P0, 0.4 * P0, a0, 0.7, 5e-5);
+        const contact<> k = contact<>::from_constants(A, beta, P0, 0.4 * P0, a0, 0.7, 5e-5);
+        CHECK(m.A() == k.A());
+        CHECK(m.beta() == k.beta());
+        CHECK(m.stick().alpha == k.stick().alpha);
+        CHECK(m.stick().eps == k.stick().eps);
+        for (double x : {-a0, -0.3 * a0, 0.1 * a0, a0}) {
+            CHECK(m.shear(x) == k.shear(x));
+            CHECK(m.slip(x) == k.slip(x));
+            CHECK(m.worn_profile(x) == k.worn_profile(x));
+        }
+    }
+    // Pad and specimen swapped: beta changes sign.
+    const contact<> sw(alu, steel, ps, P0, 0.8 * P0, a0, 0.9);
+    CHECK(sw.beta() == Approx(-fretting::dundurs_beta(steel, alu, ps)).epsilon(1e-14));
+}
+
+TEST_CASE("refusals name the parameter", "[contact]") {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    const double A = 3.4e-11, b = -0.11;
+    using C = contact<>;
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.1 * P0, a0, 0.0); }, "f");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.1 * P0, a0, -0.5); }, "f");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.1 * P0, a0, nan); }, "f");
+    require_refusal([&] { (void)C::from_constants(A, b, 0.0, 0.0, a0, 0.5); }, "P");
+    require_refusal([&] { (void)C::from_constants(A, b, -P0, 0.0, a0, 0.5); }, "P");
+    require_refusal([&] { (void)C::from_constants(A, b, inf, 0.0, a0, 0.5); }, "P");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.4 * P0, 0.0, 0.5); }, "a");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.4 * P0, -a0, 0.5); }, "a");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.4 * P0, nan, 0.5); }, "a");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.51 * P0, a0, 0.5); }, "Q",
+                    "the pad slides");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, -0.51 * P0, a0, 0.5); }, "Q",
+                    "cannot exceed fP");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, nan, a0, 0.5); }, "Q");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.4 * P0, a0, 0.5, nan); },
+                    "bulk_strain");
+    // Below the validity limit: |tau| < tanh(pi |beta| / (2 f)) = 0.1705 at f = 1.
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.15 * P0, a0, 1.0); }, "Q",
+                    "the stick zone would reach a contact edge");
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 0.0, a0, 1.0); }, "Q",
+                    "outside this model");
+    CHECK_NOTHROW(C::from_constants(A, b, P0, 0.18 * P0, a0, 1.0));
+    CHECK_NOTHROW(C::from_constants(A, 0.0, P0, 0.0, a0, 1.0));  // no load, similar materials
+    // f so small that tanh(pi |beta| / (2f)) rounds to 1.
+    require_refusal([&] { (void)C::from_constants(A, b, P0, 1e-3 * P0, a0, 1e-3); }, "f");
+    // Constants and materials.
+    require_refusal([&] { (void)C::from_constants(0.0, b, P0, 0.4 * P0, a0, 0.5); }, "A");
+    require_refusal([&] { (void)C::from_constants(nan, b, P0, 0.4 * P0, a0, 0.5); }, "A");
+    require_refusal([&] { (void)C::from_constants(A, 1.0, P0, 0.4 * P0, a0, 0.5); }, "beta");
+    require_refusal([&] { (void)C::from_constants(A, nan, P0, 0.4 * P0, a0, 0.5); }, "beta");
+    require_refusal(
+        [&] {
+            (void)C(material<>{-1.0, 0.3}, alu, ps, P0, 0.4 * P0, a0, 0.5);
+        },
+        "pad.E");
+    require_refusal(
+        [&] {
+            (void)C(steel, material<>{70e9, 0.6}, ps, P0, 0.4 * P0, a0, 0.5);
+        },
+        "specimen.nu");
+    // Members refuse points outside the contact where only the contact is meant.
+    const C c = make(0.7, 0.6);
+    CHECK_THROWS_AS(c.slip(1.01 * a0), fretting::input_error);
+    CHECK_THROWS_AS(c.worn_profile(-1.01 * a0), fretting::input_error);
+    CHECK_THROWS_AS(c.shear(nan), fretting::input_error);
+    CHECK_THROWS_AS(c.slip(nan), fretting::input_error);
+    try {
+        (void)C::from_constants(A, b, 127000.0, 76200.0, a0, 0.5);
+        FAIL("no input_error thrown");
+    } catch (const fretting::input_error& e) {
+        CHECK(std::string(e.what()) ==
+              "fretting::contact: Q = 76200 is outside the allowed range -f P <= Q <= f P = 63500 "
+              "(N/m) (the pad slides: |Q| cannot exceed fP)");
+    }
+}
+
+TEST_CASE("float and long double instantiate", "[contact]") {
+    const auto cf =
+        contact<float>::from_constants(3.4e-11f, -0.11f, 127000.0f, 40000.0f, 0.635e-3f, 0.6f);
+    const auto cl = contact<long double>::from_constants(3.4e-11L, -0.11L, 127000.0L, 40000.0L,
+                                                         0.635e-3L, 0.6L);
+    CHECK(static_cast<double>(cf.stick_upper()) ==
+          Approx(static_cast<double>(cl.stick_upper())).epsilon(1e-5));
+    CHECK(static_cast<double>(cf.shear(0.1e-3f)) ==
+          Approx(static_cast<double>(cl.shear(0.1e-3L))).epsilon(1e-5));
+    CHECK(static_cast<double>(cf.worn_scar_depth()) ==
+          Approx(static_cast<double>(cl.worn_scar_depth())).epsilon(1e-5));
+    CHECK(static_cast<double>(cf.slip(-0.635e-3f)) ==
+          Approx(static_cast<double>(cl.slip(-0.635e-3L))).epsilon(1e-4));
+}
