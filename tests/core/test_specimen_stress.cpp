@@ -1,0 +1,191 @@
+// Section 4: stresses in the specimen (specimen_stress.hpp): traction boundary conditions,
+// equilibrium, harmonic first invariant, global force balance, mirror symmetry for Q < 0, the
+// surface direct stress at the contact edges, bad input.
+#include "catch.hpp"
+
+#include <fretting/shear.hpp>
+#include <fretting/specimen_stress.hpp>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace {
+const double pi = 3.141592653589793;
+
+std::vector<fretting::stick_zone<double>> zones() {
+    return {fretting::solve_stick_zone(1.0, -0.22), fretting::solve_stick_zone(0.9, -0.198),
+            fretting::solve_stick_zone(0.5, -0.11), fretting::solve_stick_zone(-0.7, 0.154),
+            fretting::solve_stick_zone(0.6, 0.3),   fretting::solve_stick_zone(0.3, 0.0, 0.1),
+            fretting::solve_stick_zone(0.999, 0.05)};
+}
+}  // namespace
+
+TEST_CASE("traction boundary conditions on the surface", "[specimen_stress]") {
+    const double f = 0.7;
+    for (const auto& s : zones())
+        for (double xi : {-1.5, -0.999, -0.8, -0.4, -0.1, 0.0, 0.05, 0.3, 0.6, 0.999, 1.3, 4.0}) {
+            const auto st = fretting::specimen_stress(s, f, xi, 0.0);
+            const bool inside = std::abs(xi) < 1.0;
+            INFO("tau = " << s.tau << ", xi = " << xi);
+            CHECK(st.yy == Approx(inside ? -1.0 : 0.0).margin(1e-13));
+            const double q = inside ? f * fretting::shear(s, xi) : 0.0;
+            CHECK(st.xy == Approx(-q).margin(1e-13));
+            // and just below the surface the stresses tend to these values
+            const auto below = fretting::specimen_stress(s, f, xi, 1e-9);
+            CHECK(below.yy == Approx(st.yy).margin(1e-6));
+            CHECK(below.xy == Approx(st.xy).margin(1e-6));
+            CHECK(below.xx == Approx(st.xx).margin(1e-6));
+        }
+}
+
+TEST_CASE("equilibrium and compatibility by finite differences", "[specimen_stress]") {
+    const double f = 0.8, h = 1e-4;
+    for (const auto& s : zones())
+        for (double xi : {-1.0, -0.7, -0.2, 0.1, 0.9, 2.0})
+            for (double y : {0.02, 0.3, 1.0, 3.0}) {
+                auto S = [&](double x, double yy) {
+                    return fretting::specimen_stress(s, f, x, yy, 0.3);
+                };
+                const auto xp = S(xi + h, y), xm = S(xi - h, y), yp = S(xi, y + h),
+                           ym = S(xi, y - h), c = S(xi, y);
+                const double scale = 1.0 / (y * y);  // second derivatives grow like 1/y^2
+                INFO("tau = " << s.tau << ", xi = " << xi << ", y = " << y);
+                CHECK(((xp.xx - xm.xx) + (yp.xy - ym.xy)) / (2 * h) ==
+                      Approx(0.0).margin(1e-6 * scale));
+                CHECK(((xp.xy - xm.xy) + (yp.yy - ym.yy)) / (2 * h) ==
+                      Approx(0.0).margin(1e-6 * scale));
+                // sigma_xx + sigma_yy is harmonic
+                const double lap = (xp.xx + xp.yy + xm.xx + xm.yy + yp.xx + yp.yy + ym.xx + ym.yy -
+                                    4 * (c.xx + c.yy)) /
+                                   (h * h);
+                CHECK(lap == Approx(0.0).margin(2e-3 * scale / y));
+            }
+}
+
+TEST_CASE("global equilibrium: the forces on a line below the contact are -P and -Q",
+          "[specimen_stress]") {
+    // int sigma_yy dx = -P/(p0 a) = -2 and int sigma_xy dx = -Q/(p0 a) = -2 f tau at any depth
+    // (x = Y tan(theta), midpoint rule in theta: the integrand is smooth and bounded).
+    const double f = 0.6;
+    for (const auto& s : zones())
+        for (double Y : {0.1, 0.5, 2.0}) {
+            const int n = 20000;
+            double fy = 0.0, fx = 0.0;
+            for (int i = 0; i < n; ++i) {
+                const double th = -pi / 2 + pi * (i + 0.5) / n;
+                const double x = Y * std::tan(th), jac = Y / (std::cos(th) * std::cos(th));
+                const auto st = fretting::specimen_stress(s, f, x, Y);
+                fy += (pi / n) * st.yy * jac;
+                fx += (pi / n) * st.xy * jac;
+            }
+            INFO("tau = " << s.tau << ", Y = " << Y);
+            CHECK(fy == Approx(-2.0).epsilon(1e-6));
+            CHECK(fx == Approx(-2.0 * f * s.tau).epsilon(1e-6));
+        }
+}
+
+TEST_CASE("full slip is the uniform strip; Q < 0 is the mirror image", "[specimen_stress]") {
+    const auto full = fretting::solve_stick_zone(1.0, -0.3);
+    for (double xi : {-1.0, -0.3, 0.4, 2.0})
+        for (double y : {0.01, 0.4, 2.0}) {
+            const auto a = fretting::specimen_stress_shear(full, xi, y);
+            const auto b = fretting::specimen_stress_uniform_shear(xi, y);
+            CHECK(a.xx == b.xx);
+            CHECK(a.yy == b.yy);
+            CHECK(a.xy == b.xy);
+        }
+    const auto pos = fretting::solve_stick_zone(0.7, -0.15),
+               neg = fretting::solve_stick_zone(-0.7, -0.15);
+    for (double xi : {-1.0, -0.3, 0.4, 2.0})
+        for (double y : {0.0, 0.01, 0.4, 2.0}) {
+            if (y == 0.0 && std::abs(xi) == 1.0) continue;
+            const auto a = fretting::specimen_stress_shear(neg, xi, y);
+            const auto b = fretting::specimen_stress_shear(pos, -xi, y);
+            CHECK(a.xx == Approx(b.xx).margin(1e-14));
+            CHECK(a.yy == Approx(b.yy).margin(1e-14));
+            CHECK(a.xy == Approx(-b.xy).margin(1e-14));
+        }
+}
+
+TEST_CASE("pressure field is symmetric, the far field decays like Flamant's", "[specimen_stress]") {
+    for (double y : {0.1, 1.0}) {
+        const auto a = fretting::specimen_stress_pressure(0.37, y);
+        const auto b = fretting::specimen_stress_pressure(-0.37, y);
+        CHECK(a.xx == Approx(b.xx).epsilon(1e-14));
+        CHECK(a.xy == Approx(-b.xy).epsilon(1e-14));
+    }
+    // straight below at depth R >> 1: sigma_yy -> -2P/(pi R) with P = 2 p0 a
+    const double R = 1e4;
+    CHECK(fretting::specimen_stress_pressure(0.0, R).yy == Approx(-4.0 / (pi * R)).epsilon(1e-7));
+    CHECK(fretting::specimen_stress_uniform_shear(R, 0.0).xx ==
+          Approx(-4.0 / (pi * R)).epsilon(1e-7));
+}
+
+TEST_CASE("surface direct stress at the contact edges", "[specimen_stress]") {
+    // sigma_xx(xi, 0) = -p - (2/pi) PV int q/(xi - s) ds: finite jump -p0 from the pressure,
+    // log singularity -(2 f/pi) ln|xi + 1| from the shear (q = f p0 at the edge).
+    const double f = 0.8;
+    for (const auto& s : zones()) {
+        if (s.tau < 0) continue;
+        auto sx = [&](double xi) { return fretting::surface_stress_xx(s, f, xi); };
+        const double qe = f * fretting::shear(s, -1.0);  // = f
+        CHECK(qe == Approx(f));
+        const double d1 = 1e-6, d2 = 1e-9;
+        // the regular part tends to a limit on each side
+        const double in1 = sx(-1 + d1) + 2 * qe / pi * std::log(d1);
+        const double in2 = sx(-1 + d2) + 2 * qe / pi * std::log(d2);
+        const double out1 = sx(-1 - d1) + 2 * qe / pi * std::log(d1);
+        const double out2 = sx(-1 - d2) + 2 * qe / pi * std::log(d2);
+        INFO("tau = " << s.tau);
+        CHECK(in1 == Approx(in2).margin(1e-4));
+        CHECK(out1 == Approx(out2).margin(1e-4));
+        // the jump across the edge is the pressure p0 (outside minus inside)
+        CHECK(out2 - in2 == Approx(1.0).margin(1e-6));
+        CHECK(sx(-1 + d2) > 5.0);  // tension at the leading edge (Q > 0)
+        CHECK(sx(1 - d2) < -5.0);  // compression at the trailing edge
+        // far from the contact the surface stress decays like the tangential Flamant field
+        CHECK(sx(-1e4) == Approx(4.0 * f * s.tau / (pi * 1e4)).epsilon(1e-3));
+    }
+    // bulk stress adds
+    const auto s = fretting::solve_stick_zone(0.5, -0.11);
+    CHECK(fretting::surface_stress_xx(s, f, 0.3, 0.25) - fretting::surface_stress_xx(s, f, 0.3) ==
+          Approx(0.25).epsilon(1e-12));
+}
+
+TEST_CASE("specimen stress: bad input is refused", "[specimen_stress][errors]") {
+    const auto s = fretting::solve_stick_zone(0.7, -0.15);
+    const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, 0.0, -0.1), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, 0.0, nan), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, 0.0, inf), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, nan, 0.1), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, -1.0, 0.0), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, 1.0, 0.0), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.0, 0.0, 0.1), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress(s, 0.7, 0.0, 0.1, nan), fretting::input_error);
+    CHECK_THROWS_AS(fretting::specimen_stress_pressure(0.0, -1.0), fretting::input_error);
+    CHECK_THROWS_AS(fretting::surface_stress_xx(s, 0.7, 1.0), fretting::input_error);
+    try {
+        fretting::specimen_stress_shear(s, 0.2, -0.5);
+        FAIL("no throw");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::specimen_stress_shear");
+        CHECK(e.parameter() == "y");
+        CHECK(e.value() == "-0.5");
+    }
+    CHECK_NOTHROW(fretting::specimen_stress(s, 0.7, -1.0, 0.0 + 1e-300));
+}
+
+TEST_CASE("specimen stress in float and long double", "[specimen_stress]") {
+    const auto sf = fretting::solve_stick_zone(0.7f, -0.15f);
+    const auto sd = fretting::solve_stick_zone(0.7, -0.15);
+    const auto sl = fretting::solve_stick_zone(0.7L, -0.15L);
+    const auto a = fretting::specimen_stress(sf, 0.7f, -0.5f, 0.3f);
+    const auto b = fretting::specimen_stress(sd, 0.7, -0.5, 0.3);
+    const auto c = fretting::specimen_stress(sl, 0.7L, -0.5L, 0.3L);
+    CHECK(a.xx == Approx(b.xx).epsilon(1e-5));
+    CHECK(a.xy == Approx(b.xy).epsilon(1e-5));
+    CHECK(static_cast<double>(c.xx) == Approx(b.xx).epsilon(1e-13));
+    CHECK(static_cast<double>(c.yy) == Approx(b.yy).epsilon(1e-13));
+}
