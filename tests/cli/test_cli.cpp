@@ -1,0 +1,640 @@
+// fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
+// SPDX-License-Identifier: MIT
+//
+// Tests of the command-line tool fretting-calc (docs/cli.md): the built executable is run with
+// popen, its stdout, stderr and exit status are captured, the JSON is parsed with nlohmann.
+// The interface is a contract (issue 6): Table 1, the JSON keys, 17 significant digits, the
+// sign rules for Q < 0, dimensional against normalised mode, every class of bad input.
+#include "catch.hpp"
+
+#include <fretting/materials.hpp>
+#include <fretting/version.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <initializer_list>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#ifndef FRETTING_CALC_PATH
+#error "FRETTING_CALC_PATH (the path of the fretting-calc executable) must be defined"
+#endif
+
+namespace {
+
+using json = nlohmann::json;
+using args_t = std::vector<std::string>;
+
+struct result {
+    int status = -1;
+    std::string out, err;
+};
+
+std::string shell_quote(const std::string& s) {
+    std::string q = "'";
+    for (const char c : s) {
+        if (c == '\'') {
+            q += "'\\''";
+        } else {
+            q += c;
+        }
+    }
+    return q + "'";
+}
+
+/// Runs fretting-calc with the given arguments (no shell interpretation of them).
+result run(const args_t& args) {
+    static int counter = 0;
+    const std::filesystem::path err_file = std::filesystem::temp_directory_path() /
+                                           ("fretting-calc-test-" + std::to_string(::getpid()) +
+                                            "-" + std::to_string(counter++) + ".err");
+    std::string command = shell_quote(FRETTING_CALC_PATH);
+    for (const std::string& a : args) command += " " + shell_quote(a);
+    command += " 2>" + shell_quote(err_file.string()) + " </dev/null";
+    result r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    char buffer[4096];
+    std::size_t n = 0;
+    while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (FILE* e = std::fopen(err_file.c_str(), "rb")) {
+        while ((n = std::fread(buffer, 1, sizeof buffer, e)) > 0) r.err.append(buffer, n);
+        std::fclose(e);
+    }
+    std::error_code ignored;
+    std::filesystem::remove(err_file, ignored);
+    return r;
+}
+
+std::string joined(const args_t& args) {
+    std::string s;
+    for (const std::string& a : args) s += (s.empty() ? "" : " ") + shell_quote(a);
+    return s;
+}
+
+/// Runs with --json, requires success and parses the document.
+json run_json(args_t args) {
+    args.push_back("--json");
+    const result r = run(args);
+    INFO("fretting-calc " << joined(args) << "\nstderr: " << r.err);
+    REQUIRE(r.status == 0);
+    REQUIRE(r.err.empty());
+    json j;
+    REQUIRE_NOTHROW(j = json::parse(r.out));
+    REQUIRE(j.is_object());
+    return j;
+}
+
+/// 17 significant digits, so that a number read from one run feeds the next exactly.
+std::string text17(double x) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.17g", x);
+    return buffer;
+}
+
+double rel_diff(double x, double y) {
+    const double scale = std::fmax(std::fabs(x), std::fabs(y));
+    return scale == 0 ? 0 : std::fabs(x - y) / scale;
+}
+
+/// Number tokens of a JSON text, outside strings.
+std::vector<std::string> number_tokens(const std::string& text) {
+    std::vector<std::string> tokens;
+    bool in_string = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (c == '\\') {
+                ++i;
+            } else if (c == '"') {
+                in_string = false;
+            }
+            continue;
+        }
+        if (c == '"') {
+            in_string = true;
+            continue;
+        }
+        if (c == '-' || std::isdigit(static_cast<unsigned char>(c))) {
+            std::size_t k = i;
+            while (k < text.size() &&
+                   (std::isdigit(static_cast<unsigned char>(text[k])) || text[k] == '-' ||
+                    text[k] == '+' || text[k] == '.' || text[k] == 'e' || text[k] == 'E')) {
+                ++k;
+            }
+            tokens.push_back(text.substr(i, k - i));
+            i = k - 1;
+        }
+    }
+    return tokens;
+}
+
+/// Significant digits of a number token: the mantissa's digits without leading zeros (all of
+/// them for zero).
+int significant_digits(const std::string& token) {
+    std::string mantissa = token.substr(0, token.find_first_of("eE"));
+    std::string digits;
+    for (const char c : mantissa) {
+        if (std::isdigit(static_cast<unsigned char>(c))) digits += c;
+    }
+    const auto first = digits.find_first_not_of('0');
+    if (first == std::string::npos) return static_cast<int>(digits.size());
+    return static_cast<int>(digits.size() - first);
+}
+
+const double pi = 3.141592653589793238462643383279502884;
+
+const args_t table1_row2 = {"--q-ratio", "0.9", "--beta-over-f", "-0.198"};
+
+// A steel pad on an aluminium-alloy specimen, 2a = 1.27 mm, p0 = 200 MPa, f = 0.6, Q = 0.75 fP.
+const args_t dimensional_base = {"--pad",          "210e9,0.3", "--specimen",         "70e9,0.33",
+                                 "--normal-force", "254000",    "--tangential-force", "114300",
+                                 "--half-width",   "0.635e-3",  "--friction",         "0.6"};
+
+args_t with(args_t base, const std::string& option, const std::string& value) {
+    for (std::size_t i = 0; i + 1 < base.size(); ++i) {
+        if (base[i] == option) {
+            base[i + 1] = value;
+            return base;
+        }
+    }
+    base.push_back(option);
+    base.push_back(value);
+    return base;
+}
+
+args_t without(const args_t& base, const std::string& option) {
+    args_t out;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+        if (base[i] == option) {
+            ++i;
+            continue;
+        }
+        out.push_back(base[i]);
+    }
+    return out;
+}
+
+args_t plus(args_t base, std::initializer_list<std::string> more) {
+    base.insert(base.end(), more);
+    return base;
+}
+
+}  // namespace
+
+TEST_CASE("Table 1, second row: --q-ratio 0.9 --beta-over-f -0.198") {
+    const json j = run_json(table1_row2);
+    CHECK(j.at("regime") == "partial_slip");
+    CHECK(j.at("q_ratio").get<double>() == 0.9);
+    const double alpha = j.at("alpha").get<double>();
+    const double eps = j.at("epsilon").get<double>();
+    // Exact values (docs: closed forms) to the digits given, and the paper's printed ones.
+    CHECK(alpha == Approx(0.41563).margin(1e-5));
+    CHECK(eps == Approx(-0.27122).margin(1e-5));
+    CHECK(alpha == Approx(0.416).margin(1.5e-3));
+    CHECK(eps == Approx(-0.273).margin(2.5e-3));
+    // The closed form itself: alpha = sqrt(1 - tau^2)/cosh(gamma/2), eps = tau tanh(gamma/2).
+    const double half_gamma = pi * -0.198 / 2;
+    CHECK(rel_diff(alpha, std::sqrt(1 - 0.81) / std::cosh(half_gamma)) < 1e-14);
+    CHECK(rel_diff(eps, 0.9 * std::tanh(half_gamma)) < 1e-14);
+    // Pad-centred stick zone [-alpha - eps, alpha - eps].
+    CHECK(rel_diff(j.at("stick_zone")[0].get<double>(), -alpha - eps) < 1e-15);
+    CHECK(rel_diff(j.at("stick_zone")[1].get<double>(), alpha - eps) < 1e-15);
+    // Eqn (19) at the same beta/f and eqn (20).
+    const double eps0 = std::tanh(half_gamma);
+    const double delta = 2 / pi * std::log(4 / (1 - eps0 * eps0));
+    CHECK(rel_diff(j.at("full_slip_amplitude").get<double>(), delta) < 1e-13);
+    const double leading = j.at("edge_slip").at("leading").get<double>();
+    const double trailing = j.at("edge_slip").at("trailing").get<double>();
+    CHECK(leading > 0);
+    CHECK(trailing > 0);
+    CHECK(rel_diff(j.at("slip_ratio").get<double>(), (leading + trailing) / delta) < 1e-12);
+    CHECK(j.at("slip_ratio").get<double>() == Approx(0.7320).margin(5e-4));
+}
+
+TEST_CASE("Table 1: the full-slip row and the last column") {
+    // Row 1: f = 0.5, tau = 1, beta/f = -0.22: full slip, stick point at eps0 = -0.33245.
+    const json full = run_json({"--q-ratio", "1", "--beta-over-f", "-0.22", "--at", "0.3"});
+    CHECK(full.at("regime") == "full_slip");
+    CHECK(full.at("alpha").get<double>() == Approx(0).margin(1e-15));
+    CHECK(full.at("epsilon").get<double>() == Approx(-0.33245).margin(1e-5));
+    CHECK(full.at("shear")[0].at("q").get<double>() == Approx(1).margin(1e-15));
+    // The last column: edge-slip sum at f = 1/1.8 over the sum at f = 0.5, same P, Q, p0, beta.
+    // In units of A f p0 a the slips carry a factor f: ratio = (f1 S1) / (f0 S0).
+    const json row2 = run_json(table1_row2);
+    auto sum = [](const json& j) {
+        return j.at("edge_slip").at("leading").get<double>() +
+               j.at("edge_slip").at("trailing").get<double>();
+    };
+    const double last = (1 / 1.8) * sum(row2) / (0.5 * sum(full));
+    CHECK(last == Approx(0.8015).margin(2e-4));
+    CHECK(last == Approx(0.801).margin(1.5e-3));  // printed
+    // At full slip Delta = 1 by eqn (20).
+    CHECK(full.at("slip_ratio").get<double>() == Approx(1).epsilon(1e-12));
+}
+
+TEST_CASE("JSON: every key, in normalised units") {
+    const json j = run_json(plus(
+        table1_row2, {"--at", "-1", "--at", "-0.5", "--at", "0.2", "--at", "0.9", "--at", "1"}));
+    for (const char* key : {"regime", "alpha", "epsilon", "q_ratio", "beta_over_f",
+                            "bulk_strain_term", "lambda", "validity_limit", "stick_zone",
+                            "edge_slip", "full_slip_amplitude", "slip_ratio", "shear", "slip"}) {
+        INFO(key);
+        CHECK(j.contains(key));
+    }
+    CHECK(j.at("regime").is_string());
+    for (const char* key : {"alpha", "epsilon", "q_ratio", "beta_over_f", "bulk_strain_term",
+                            "lambda", "validity_limit", "full_slip_amplitude", "slip_ratio"}) {
+        INFO(key);
+        CHECK(j.at(key).is_number_float());
+    }
+    REQUIRE(j.at("stick_zone").is_array());
+    REQUIRE(j.at("stick_zone").size() == 2);
+    CHECK(j.at("stick_zone")[0].get<double>() < j.at("stick_zone")[1].get<double>());
+    REQUIRE(j.at("edge_slip").is_object());
+    CHECK(j.at("edge_slip").at("leading").is_number_float());
+    CHECK(j.at("edge_slip").at("trailing").is_number_float());
+    CHECK_FALSE(j.contains("si"));  // SI values only in dimensional mode
+    CHECK(j.at("validity_limit").get<double>() == Approx(std::tanh(pi * 0.198 / 2)));
+
+    const std::vector<double> xi = {-1, -0.5, 0.2, 0.9, 1};
+    REQUIRE(j.at("shear").size() == xi.size());
+    REQUIRE(j.at("slip").size() == xi.size());
+    const double lower = j.at("stick_zone")[0].get<double>();
+    const double upper = j.at("stick_zone")[1].get<double>();
+    for (std::size_t i = 0; i < xi.size(); ++i) {
+        INFO("xi = " << xi[i]);
+        const json& s = j.at("shear")[i];
+        const json& g = j.at("slip")[i];
+        CHECK(s.at("xi").get<double>() == xi[i]);
+        CHECK(g.at("xi").get<double>() == xi[i]);
+        const double q = s.at("q").get<double>();
+        CHECK(std::isfinite(q));
+        CHECK(q > 0);
+        CHECK(q <= 1 + 1e-15);
+        const double slip = g.at("g").get<double>();
+        if (xi[i] >= lower && xi[i] <= upper) {
+            CHECK(slip == 0);
+            CHECK(q < 1);
+        } else {
+            CHECK(slip > 0);
+            CHECK(q == Approx(1).margin(1e-15));  // slip zone: |q| = f p0
+        }
+    }
+    // At xi = -1 and +1 the limits from inside the contact: the edge slips, q = f p0.
+    CHECK(rel_diff(j.at("slip")[0].at("g").get<double>(),
+                   j.at("edge_slip").at("leading").get<double>()) < 1e-12);
+    CHECK(rel_diff(j.at("slip")[4].at("g").get<double>(),
+                   j.at("edge_slip").at("trailing").get<double>()) < 1e-12);
+}
+
+TEST_CASE("JSON: numbers with 17 significant digits") {
+    const result r = run(plus(table1_row2, {"--at", "-1", "--at", "0", "--at", "0.5", "--json"}));
+    REQUIRE(r.status == 0);
+    const std::vector<std::string> tokens = number_tokens(r.out);
+    CHECK(tokens.size() >= 20);
+    const json j = json::parse(r.out);
+    for (const std::string& t : tokens) {
+        INFO(t);
+        CHECK(significant_digits(t) == 17);
+        char* end = nullptr;
+        std::strtod(t.c_str(), &end);
+        CHECK(*end == '\0');
+    }
+    CHECK(r.out.find("0.90000000000000002") != std::string::npos);  // q_ratio 0.9, 17 digits
+    // Round trip: the printed alpha is the double the tool computed.
+    const double alpha = j.at("alpha").get<double>();
+    CHECK(text17(alpha).size() >= 17);
+    CHECK(r.out.find("\"alpha\": " + text17(alpha)) != std::string::npos);
+}
+
+TEST_CASE("Q < 0: mirror image, shear, slip and edge slips negative, delta and Delta positive") {
+    const std::vector<std::string> positions = {"-1", "-0.95", "-0.5", "0", "0.5", "0.95", "1"};
+    args_t pos = table1_row2, neg = {"--q-ratio", "-0.9", "--beta-over-f", "-0.198"};
+    for (const std::string& p : positions) {
+        pos = plus(pos, {"--at", p});
+    }
+    for (auto it = positions.rbegin(); it != positions.rend(); ++it) {
+        neg = plus(neg, {"--at", *it});  // mirrored order: neg[i] is at -pos[i]
+    }
+    const json p = run_json(pos);
+    const json n = run_json(neg);
+    CHECK(n.at("q_ratio").get<double>() == -0.9);
+    CHECK(n.at("regime") == "partial_slip");
+    CHECK(rel_diff(n.at("alpha").get<double>(), p.at("alpha").get<double>()) < 1e-15);
+    CHECK(rel_diff(n.at("epsilon").get<double>(), -p.at("epsilon").get<double>()) < 1e-15);
+    CHECK(rel_diff(n.at("stick_zone")[0].get<double>(), -p.at("stick_zone")[1].get<double>()) <
+          1e-15);
+    CHECK(rel_diff(n.at("stick_zone")[1].get<double>(), -p.at("stick_zone")[0].get<double>()) <
+          1e-15);
+    const double nl = n.at("edge_slip").at("leading").get<double>();
+    const double nt = n.at("edge_slip").at("trailing").get<double>();
+    CHECK(nl < 0);
+    CHECK(nt < 0);
+    CHECK(rel_diff(nl, -p.at("edge_slip").at("trailing").get<double>()) < 1e-13);
+    CHECK(rel_diff(nt, -p.at("edge_slip").at("leading").get<double>()) < 1e-13);
+    CHECK(n.at("full_slip_amplitude").get<double>() > 0);
+    CHECK(rel_diff(n.at("full_slip_amplitude").get<double>(),
+                   p.at("full_slip_amplitude").get<double>()) < 1e-15);
+    CHECK(n.at("slip_ratio").get<double>() > 0);
+    CHECK(rel_diff(n.at("slip_ratio").get<double>(), p.at("slip_ratio").get<double>()) < 1e-13);
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        INFO("xi = " << n.at("shear")[i].at("xi").get<double>());
+        const double qn = n.at("shear")[i].at("q").get<double>();
+        const double gn = n.at("slip")[i].at("g").get<double>();
+        CHECK(qn < 0);
+        CHECK(gn <= 0);
+        CHECK(std::fabs(qn + p.at("shear")[i].at("q").get<double>()) < 1e-13);
+        CHECK(std::fabs(gn + p.at("slip")[i].at("g").get<double>()) < 1e-13);
+    }
+    CHECK(n.at("slip")[0].at("g").get<double>() < 0);  // xi = +1 (trailing edge)
+    CHECK(n.at("slip")[6].at("g").get<double>() < 0);  // xi = -1 (leading edge)
+    CHECK(rel_diff(n.at("slip")[6].at("g").get<double>(), nl) < 1e-12);
+    CHECK(rel_diff(n.at("slip")[0].at("g").get<double>(), nt) < 1e-12);
+
+    // Full slip backwards: q = -f p0 everywhere.
+    const json back = run_json({"--q-ratio", "-1", "--beta-over-f", "0.1", "--at", "0.25"});
+    CHECK(back.at("regime") == "full_slip");
+    CHECK(back.at("shear")[0].at("q").get<double>() == Approx(-1).margin(1e-15));
+    CHECK(back.at("full_slip_amplitude").get<double>() > 0);
+    CHECK(back.at("slip_ratio").get<double>() > 0);
+}
+
+TEST_CASE("Dimensional mode is consistent with normalised mode") {
+    const double P = 254000, Q = 114300, a = 0.635e-3, f = 0.6;
+    const std::vector<double> x = {-0.635e-3, -0.5e-3, 0, 0.2e-3, 0.635e-3};
+    args_t dim = dimensional_base;
+    for (const double v : x) dim = plus(dim, {"--at", text17(v)});
+    const json d = run_json(dim);
+    REQUIRE(d.contains("si"));
+    const json& si = d.at("si");
+    for (const char* key : {"A", "beta", "p0", "stick_zone", "edge_slip", "full_slip_amplitude",
+                            "slip_ratio", "shear", "slip"}) {
+        INFO(key);
+        CHECK(si.contains(key));
+    }
+    const fretting::material<double> pad{210e9, 0.3}, specimen{70e9, 0.33};
+    const auto strain = fretting::plane_state::plane_strain;
+    const double A = fretting::compliance_A(pad, specimen, strain);
+    const double beta = fretting::dundurs_beta(pad, specimen, strain);
+    const double p0 = P / (2 * a);
+    CHECK(rel_diff(si.at("A").get<double>(), A) < 1e-14);
+    CHECK(rel_diff(si.at("beta").get<double>(), beta) < 1e-14);
+    CHECK(beta == Approx(-0.11).margin(0.01));  // steel on aluminium
+    CHECK(rel_diff(si.at("p0").get<double>(), p0) < 1e-15);
+    CHECK(rel_diff(d.at("q_ratio").get<double>(), Q / (f * P)) < 1e-15);
+    CHECK(rel_diff(d.at("beta_over_f").get<double>(), beta / f) < 1e-14);
+    CHECK(d.at("bulk_strain_term").get<double>() == 0);
+
+    // The same contact in normalised mode.
+    args_t norm = {"--q-ratio", text17(d.at("q_ratio").get<double>()), "--beta-over-f",
+                   text17(d.at("beta_over_f").get<double>())};
+    for (const double v : x) norm = plus(norm, {"--at", text17(v / a)});
+    const json n = run_json(norm);
+    for (const char* key : {"alpha", "epsilon", "full_slip_amplitude", "slip_ratio"}) {
+        INFO(key);
+        CHECK(rel_diff(d.at(key).get<double>(), n.at(key).get<double>()) < 1e-12);
+    }
+    CHECK(d.at("regime") == n.at("regime"));
+    const double q_unit = f * p0, g_unit = A * f * p0 * a;
+    for (std::size_t k = 0; k < 2; ++k) {
+        CHECK(rel_diff(d.at("stick_zone")[k].get<double>(), n.at("stick_zone")[k].get<double>()) <
+              1e-12);
+        CHECK(rel_diff(si.at("stick_zone")[k].get<double>(),
+                       a * n.at("stick_zone")[k].get<double>()) < 1e-12);
+    }
+    for (const char* edge : {"leading", "trailing"}) {
+        INFO(edge);
+        const double g = n.at("edge_slip").at(edge).get<double>();
+        CHECK(rel_diff(d.at("edge_slip").at(edge).get<double>(), g) < 1e-12);
+        CHECK(rel_diff(si.at("edge_slip").at(edge).get<double>(), g_unit * g) < 1e-12);
+    }
+    CHECK(rel_diff(si.at("full_slip_amplitude").get<double>(),
+                   g_unit * n.at("full_slip_amplitude").get<double>()) < 1e-12);
+    CHECK(rel_diff(si.at("slip_ratio").get<double>(), n.at("slip_ratio").get<double>()) < 1e-12);
+    REQUIRE(si.at("shear").size() == x.size());
+    REQUIRE(si.at("slip").size() == x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        INFO("x = " << x[i]);
+        CHECK(si.at("shear")[i].at("x").get<double>() == x[i]);
+        CHECK(si.at("slip")[i].at("x").get<double>() == x[i]);
+        CHECK(rel_diff(d.at("shear")[i].at("xi").get<double>(), x[i] / a) < 1e-15);
+        const double qn = n.at("shear")[i].at("q").get<double>();
+        const double gn = n.at("slip")[i].at("g").get<double>();
+        CHECK(rel_diff(d.at("shear")[i].at("q").get<double>(), qn) < 1e-12);
+        CHECK(rel_diff(d.at("slip")[i].at("g").get<double>(), gn) < 1e-12);
+        CHECK(std::fabs(si.at("shear")[i].at("q").get<double>() - q_unit * qn) <= 1e-12 * q_unit);
+        CHECK(std::fabs(si.at("slip")[i].at("g").get<double>() - g_unit * gn) <= 1e-12 * g_unit);
+    }
+    // The edges in metres: the limits from inside.
+    CHECK(rel_diff(si.at("slip")[0].at("g").get<double>(),
+                   si.at("edge_slip").at("leading").get<double>()) < 1e-12);
+    CHECK(rel_diff(si.at("slip")[4].at("g").get<double>(),
+                   si.at("edge_slip").at("trailing").get<double>()) < 1e-12);
+    CHECK(si.at("shear")[0].at("q").get<double>() == Approx(q_unit).epsilon(1e-12));
+}
+
+TEST_CASE("Dimensional mode: Q < 0, plane stress, bulk strain") {
+    const json neg = run_json(plus(with(dimensional_base, "--tangential-force", "-114300"),
+                                   {"--at", "0.6e-3", "--at", "-0.6e-3"}));
+    const json& si = neg.at("si");
+    CHECK(neg.at("q_ratio").get<double>() < 0);
+    CHECK(si.at("edge_slip").at("leading").get<double>() < 0);
+    CHECK(si.at("edge_slip").at("trailing").get<double>() < 0);
+    CHECK(si.at("full_slip_amplitude").get<double>() > 0);
+    CHECK(si.at("slip_ratio").get<double>() > 0);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(si.at("shear")[i].at("q").get<double>() < 0);
+        CHECK(si.at("slip")[i].at("g").get<double>() < 0);
+    }
+
+    const json stress = run_json(plus(dimensional_base, {"--plane-stress"}));
+    const double beta_stress = fretting::dundurs_beta(fretting::material<double>{210e9, 0.3},
+                                                      fretting::material<double>{70e9, 0.33},
+                                                      fretting::plane_state::plane_stress);
+    CHECK(rel_diff(stress.at("si").at("beta").get<double>(), beta_stress) < 1e-14);
+    CHECK(stress.at("si").at("plane_state") == "plane_stress");
+
+    const json bulk = run_json(plus(dimensional_base, {"--bulk-strain", "1e-4"}));
+    const double A = bulk.at("si").at("A").get<double>(), p0 = bulk.at("si").at("p0").get<double>();
+    const double S = 1e-4 / (0.6 * p0 * A);
+    CHECK(rel_diff(bulk.at("bulk_strain_term").get<double>(), S) < 1e-14);
+    const json norm =
+        run_json({"--q-ratio", text17(bulk.at("q_ratio").get<double>()), "--beta-over-f",
+                  text17(bulk.at("beta_over_f").get<double>()), "--bulk-strain-term", text17(S)});
+    CHECK(rel_diff(bulk.at("alpha").get<double>(), norm.at("alpha").get<double>()) < 1e-12);
+    CHECK(rel_diff(bulk.at("epsilon").get<double>(), norm.at("epsilon").get<double>()) < 1e-12);
+    CHECK(rel_diff(bulk.at("lambda").get<double>(), norm.at("lambda").get<double>()) < 1e-14);
+}
+
+TEST_CASE("Readable report, --help, --version") {
+    const result r = run(plus(table1_row2, {"--at", "0"}));
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    CHECK(r.out.find("partial_slip") != std::string::npos);
+    CHECK(r.out.find("0.415625") != std::string::npos);
+    CHECK(r.out.find("-0.271226") != std::string::npos);
+    CHECK_THROWS(json::parse(r.out));  // not JSON
+
+    const result d = run(dimensional_base);
+    REQUIRE(d.status == 0);
+    CHECK(d.out.find("1/Pa") != std::string::npos);
+    CHECK(d.out.find("p0") != std::string::npos);
+
+    const result h = run({"--help"});
+    CHECK(h.status == 0);
+    CHECK(h.err.empty());
+    for (const char* text : {"--q-ratio",
+                             "--beta-over-f",
+                             "--bulk-strain-term",
+                             "--at",
+                             "--json",
+                             "--pad",
+                             "--specimen",
+                             "--plane-stress",
+                             "--normal-force",
+                             "--tangential-force",
+                             "--half-width",
+                             "--friction",
+                             "--bulk-strain",
+                             "--version",
+                             "N/m",
+                             "Pa",
+                             "pad-centred",
+                             "leading",
+                             "f p0",
+                             "A f p0 a",
+                             "17 significant digits",
+                             "Exit status"}) {
+        INFO(text);
+        CHECK(h.out.find(text) != std::string::npos);
+    }
+
+    const result v = run({"--version"});
+    CHECK(v.status == 0);
+    CHECK(v.out == std::string(FRETTING_VERSION_STRING) + "\n");
+    CHECK(v.err.empty());
+}
+
+namespace {
+struct bad_case {
+    args_t args;
+    std::string option;  // must appear on the stderr line
+    std::string value;   // must appear on the stderr line (empty: nothing to name)
+};
+}  // namespace
+
+TEST_CASE("Bad input: exit 2, one stderr line naming option and value, nothing on stdout") {
+    const args_t n = table1_row2;
+    const args_t d = dimensional_base;
+    const std::vector<bad_case> cases = {
+        // unknown option, stray argument
+        {plus(n, {"--foo"}), "--foo", ""},
+        {plus(n, {"--foo", "3"}), "--foo", ""},
+        {plus(n, {"-x"}), "-x", ""},
+        {plus(n, {"0.5"}), "argument", "0.5"},
+        // missing number
+        {{"--q-ratio"}, "--q-ratio", ""},
+        {{"--q-ratio", "0.9", "--beta-over-f"}, "--beta-over-f", ""},
+        {plus(n, {"--at"}), "--at", ""},
+        {plus(n, {"--bulk-strain-term"}), "--bulk-strain-term", ""},
+        {with(d, "--friction", ""), "--friction", ""},
+        // missing option / no mode
+        {{"--q-ratio", "0.9"}, "--beta-over-f", ""},
+        {{"--beta-over-f", "-0.198"}, "--q-ratio", ""},
+        {{}, "--q-ratio", ""},
+        {{"--json"}, "--q-ratio", ""},
+        {without(d, "--friction"), "--friction", ""},
+        {without(d, "--pad"), "--pad", ""},
+        // malformed number
+        {with(n, "--q-ratio", "abc"), "--q-ratio", "abc"},
+        {with(n, "--q-ratio", "0.9x"), "--q-ratio", "0.9x"},
+        {with(n, "--q-ratio", "0.9,"), "--q-ratio", "0.9,"},
+        {with(n, "--q-ratio", " 0.9"), "--q-ratio", " 0.9"},
+        {with(n, "--beta-over-f", "--json"), "--beta-over-f", "--json"},
+        {plus(n, {"--at", "zero"}), "--at", "zero"},
+        {with(d, "--pad", "210e9"), "--pad", "210e9"},
+        {with(d, "--pad", "210e9,0.3,1"), "--pad", "210e9,0.3,1"},
+        {with(d, "--specimen", "x,0.33"), "--specimen", "x,0.33"},
+        {with(d, "--specimen", "70e9,"), "--specimen", "70e9,"},
+        {with(d, "--half-width", "1mm"), "--half-width", "1mm"},
+        // NaN and infinities
+        {with(n, "--q-ratio", "nan"), "--q-ratio", "nan"},
+        {with(n, "--beta-over-f", "NaN"), "--beta-over-f", "NaN"},
+        {plus(n, {"--bulk-strain-term", "nan"}), "--bulk-strain-term", "nan"},
+        {plus(n, {"--at", "nan"}), "--at", "nan"},
+        {with(d, "--friction", "nan"), "--friction", "nan"},
+        {with(d, "--pad", "nan,0.3"), "--pad", "nan,0.3"},
+        {with(d, "--specimen", "70e9,nan"), "--specimen", "70e9,nan"},
+        {with(n, "--q-ratio", "inf"), "--q-ratio", "inf"},
+        {with(n, "--beta-over-f", "-inf"), "--beta-over-f", "-inf"},
+        {with(d, "--normal-force", "1e999"), "--normal-force", "1e999"},
+        // outside its range
+        {with(d, "--friction", "0"), "--friction", "0"},
+        {with(d, "--friction", "-0.5"), "--friction", "-0.5"},
+        {with(d, "--half-width", "0"), "--half-width", "0"},
+        {with(d, "--half-width", "-1e-3"), "--half-width", "-1e-3"},
+        {with(d, "--normal-force", "0"), "--normal-force", "0"},
+        {with(d, "--normal-force", "-254000"), "--normal-force", "-254000"},
+        {with(d, "--pad", "0,0.3"), "--pad", "0,0.3"},
+        {with(d, "--pad", "-210e9,0.3"), "--pad", "-210e9,0.3"},
+        {with(d, "--pad", "210e9,0.6"), "--pad", "210e9,0.6"},
+        {with(d, "--specimen", "70e9,-1"), "--specimen", "70e9,-1"},
+        {with(n, "--beta-over-f", "1000"), "--beta-over-f", "1000"},
+        {plus(n, {"--bulk-strain-term", "-1000"}), "--bulk-strain-term", "-1000"},
+        {plus(d, {"--bulk-strain", "1e300"}), "--bulk-strain", "1e300"},
+        {with(with(d, "--friction", "1e-4"), "--tangential-force", "20"), "--friction", "1e-4"},
+        {plus(n, {"--json=maybe"}), "--json", ""},
+        // |TAU| > 1
+        {with(n, "--q-ratio", "1.5"), "--q-ratio", "1.5"},
+        {with(n, "--q-ratio", "-1.0000001"), "--q-ratio", "-1.0000001"},
+        {with(d, "--tangential-force", "152500"), "--tangential-force", "152500"},
+        {with(d, "--tangential-force", "-200000"), "--tangential-force", "-200000"},
+        // |TAU| below the validity limit
+        {with(n, "--q-ratio", "0.05"), "--q-ratio", "0.05"},
+        {with(n, "--q-ratio", "-0.3"), "--q-ratio", "-0.3"},
+        {{"--q-ratio", "0", "--beta-over-f", "0.1"}, "--q-ratio", "0"},
+        {{"--q-ratio", "0.2", "--beta-over-f", "0", "--bulk-strain-term", "0.198"},
+         "--q-ratio",
+         "0.2"},
+        {with(d, "--tangential-force", "10000"), "--tangential-force", "10000"},
+        // |XI| > 1 and |X| > a
+        {plus(n, {"--at", "1.5"}), "--at", "1.5"},
+        {plus(n, {"--at", "-1.0000001"}), "--at", "-1.0000001"},
+        {plus(n, {"--at", "0", "--at", "1e300"}), "--at", "1e300"},
+        {plus(d, {"--at", "1e-3"}), "--at", "1e-3"},
+        {plus(d, {"--at", "-0.64e-3"}), "--at", "-0.64e-3"},
+        // conflicting modes
+        {plus(n, {"--pad", "210e9,0.3"}), "--pad", "210e9,0.3"},
+        {plus(n, {"--plane-stress"}), "--plane-stress", ""},
+        {plus(n, {"--bulk-strain", "1e-4"}), "--bulk-strain", "1e-4"},
+        {plus(d, {"--q-ratio", "0.9"}), "--q-ratio", "0.9"},
+        {plus(d, {"--bulk-strain-term", "0.1"}), "--bulk-strain-term", "0.1"},
+        // an option given twice
+        {plus(n, {"--q-ratio", "0.8"}), "--q-ratio", ""},
+    };
+    for (const bad_case& c : cases) {
+        const result r = run(c.args);
+        INFO("fretting-calc " << joined(c.args) << "\nstdout: " << r.out << "\nstderr: " << r.err);
+        CHECK(r.status == 2);
+        CHECK(r.out.empty());
+        REQUIRE_FALSE(r.err.empty());
+        CHECK(r.err.back() == '\n');
+        CHECK(r.err.find('\n') == r.err.size() - 1);  // exactly one line
+        CHECK(r.err.rfind("fretting-calc: error: ", 0) == 0);
+        CHECK(r.err.find(c.option) != std::string::npos);
+        if (!c.value.empty()) CHECK(r.err.find("'" + c.value + "'") != std::string::npos);
+        CHECK(r.err.find("allowed: ") != std::string::npos);
+    }
+}
