@@ -18,6 +18,7 @@
 #include <fretting/error.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace fretting {
 
@@ -44,6 +45,14 @@ struct stick_zone {
     Real r1;  ///< alpha / x-, x- = 1 - eps_pos + sqrt((1 - eps_pos)^2 - alpha^2); 0 at full slip
     Real r2;  ///< alpha / x+, x+ = 1 + eps_pos + sqrt((1 + eps_pos)^2 - alpha^2); 0 at full slip
     Real one_minus_tau;  ///< 1 - |tau|, exact for the input
+
+    // ---- added for the cancellation-free shear of eqn (9) (docs/stick_zone.md, "Shear") ----
+    Real eps0;  ///< tanh(gamma/2), gamma = pi lambda: the full-slip eccentricity (10b) of the
+                ///< positive problem, signed like lambda; |eps0| = validity_limit()
+    Real mu;    ///< margin (|tau| - |eps0|)(|tau| + |eps0|) / (|tau| + |sinh(gamma/2)| sqrt(1 -
+                ///< tau^2)) >= 0: zero on the validity boundary (the stick zone touches an edge)
+                ///< and at tau = 0; 1 - eps0^2 at full slip. In the stick zone of the positive
+                ///< problem q/(f p0) = (2/pi) atan2(mu + |eps0| d_near, sqrt(d_lower d_upper)).
 
     /// The regime: full slip at |tau| = 1, partial slip otherwise.
     fretting::regime kind() const {
@@ -98,7 +107,12 @@ Real full_slip_eccentricity(Real beta_over_f, Real bulk_term = Real(0)) {
 /// Stick zone from tau = Q/(fP) (signed) and beta/f, with the optional bulk-strain term
 /// eps2/(f p0 A) of the modified eqn (10a). Exact solution of eqns (10a) + (12).
 ///
-/// Throws input_error for NaN or infinite input, |tau| > 1 (the pad slides), and
+/// tau = 0 with lambda = 0 gives alpha = 1, eps = 0: no load, q = 0 in the whole contact.
+/// A negative tau is the mirror image xi -> -xi of the problem with |tau| and the same lambda,
+/// with q and g negated (docs/design.md); eps = tau tanh(gamma/2) is odd in tau.
+///
+/// Throws input_error for NaN or infinite input, |tau| > 1 (the pad slides), tau = 0 with
+/// lambda != 0, and
 /// |tau| < validity_limit(beta_over_f, bulk_term) (the stick zone would reach a contact edge).
 template <class Real>
 stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = Real(0)) {
@@ -117,6 +131,10 @@ stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = R
                     "the pad slides: |Q| cannot exceed fP");
     const Real half_gamma = pi * lambda / two;
     const Real limit = abs(tanh(half_gamma));
+    detail::require(t > Real(0) || limit == Real(0), fn, "tau", tau,
+                    "tau != 0 when beta/f + eps2/(f p0 A) != 0",
+                    "without a tangential force a dissimilar pair has no stick zone inside the "
+                    "contact: the complete-stick shear (5) is unbounded at the edges");
     detail::require(t >= limit, fn, "tau", tau,
                     "|tau| >= tanh(pi |beta/f + eps2/(f p0 A)| / 2) = validity_limit()",
                     "the stick zone would reach a contact edge: outside this model");
@@ -133,29 +151,73 @@ stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = R
     const Real root = sqrt(s.one_minus_tau / (one + t));
     s.r1 = root * exp(half_gamma);
     s.r2 = root * exp(-half_gamma);
+    // mu = alpha (sinh sigma - |sinh(gamma/2)|) / cosh(gamma/2) without cancellation:
+    // (|tau| - L)(|tau| + L) / (|tau| + |sinh(gamma/2)| sqrt(1 - tau^2)), L = |tanh(gamma/2)|.
+    // |tau| - L is exact near the boundary (Sterbenz); what is left is the conditioning of L
+    // itself in lambda (docs/stick_zone.md, "Accuracy").
+    using std::sinh;
+    s.eps0 = tanh(half_gamma);
+    const Real denom = t + abs(sinh(half_gamma)) * sqrt(s.one_minus_tau * (one + t));
+    s.mu = denom > Real(0) ? (t - limit) * (t + limit) / denom : Real(0);  // tau = 0: no load
     return s;
 }
 
-/// Residual of eqn (10a) for any (alpha, eps): ln(x+/x-) - pi (beta/f + bulk_term).
-/// Zero for the solved stick zone (of the positive problem); needs alpha in [0, 1] and
-/// |eps| <= 1 - alpha.
+namespace detail {
+/// Checks 0 <= alpha <= 1 and |eps| <= 1 - alpha, the latter with a slack of a few rounding
+/// errors so that a stick zone solved exactly on the validity boundary is accepted.
+template <class Real>
+void check_alpha_eps(const char* function, const Real& alpha, const Real& eps) {
+    require(is_finite(alpha) && alpha >= Real(0) && alpha <= Real(1), function, "alpha", alpha,
+            "0 <= alpha <= 1", "alpha = b/a is the stick-zone half-size over the half-width");
+    using std::abs;
+    const Real slack = Real(8) * std::numeric_limits<Real>::epsilon();
+    require(is_finite(eps) && abs(eps) <= (Real(1) - alpha) + slack, function, "eps", eps,
+            "|eps| <= 1 - alpha", "the stick zone must lie inside the contact");
+}
+/// max(0, (c - alpha)(c + alpha)): the squared root argument of x-, x+ (clamped at rounding).
+template <class Real>
+Real edge_product(const Real& c, const Real& alpha) {
+    const Real v = (c - alpha) * (c + alpha);
+    return v > Real(0) ? v : Real(0);
+}
+}  // namespace detail
+
+/// Residual of eqn (10a) for any (alpha, eps) of a contact loaded by Q >= 0:
+/// ln(x+/x-) - pi (beta/f + bulk_term). Zero for the solved stick zone of the positive problem.
+/// Needs alpha in [0, 1] and |eps| <= 1 - alpha. For Q < 0 use the overload with q_sign.
 template <class Real>
 Real consistency_residual(Real alpha, Real eps, Real beta_over_f, Real bulk_term = Real(0)) {
     constexpr const char* fn = "fretting::consistency_residual";
-    detail::require(detail::is_finite(alpha) && alpha >= Real(0) && alpha <= Real(1), fn, "alpha",
-                    alpha, "0 <= alpha <= 1");
-    using std::abs;
-    using std::log;
-    using std::sqrt;
-    detail::require(detail::is_finite(eps) && abs(eps) <= Real(1) - alpha, fn, "eps", eps,
-                    "|eps| <= 1 - alpha", "the stick zone must lie inside the contact");
+    detail::check_alpha_eps(fn, alpha, eps);
     detail::require_finite(fn, "beta_over_f", beta_over_f);
     detail::require_finite(fn, "bulk_term", bulk_term);
+    using std::log;
+    using std::sqrt;
     const Real one(1);
     const Real pi = fretting::pi<Real>();
-    const Real xm = (one - eps) + sqrt(((one - eps) - alpha) * ((one - eps) + alpha));
-    const Real xp = (one + eps) + sqrt(((one + eps) - alpha) * ((one + eps) + alpha));
+    const Real xm = (one - eps) + sqrt(detail::edge_product(one - eps, alpha));
+    const Real xp = (one + eps) + sqrt(detail::edge_product(one + eps, alpha));
     return log(xp / xm) - pi * (beta_over_f + bulk_term);
+}
+
+/// Residual of eqn (10a) for a tangential force of either sign: q_sign = +1 (Q >= 0) or -1
+/// (Q < 0), eps signed as in the pad frame. For Q < 0 the shear is -f p0 in the slip zones, so
+/// the beta term of eqn (1b) enters eqn (7) with the opposite sign relative to q:
+/// ln(x+/x-) = -pi (beta/f + bulk_term). The value equals minus the residual of the mirrored
+/// (positive) problem at -eps, so |residual| is the same in both frames.
+template <class Real>
+Real consistency_residual(Real alpha, Real eps, Real beta_over_f, Real bulk_term, Real q_sign) {
+    detail::require(q_sign == Real(1) || q_sign == Real(-1), "fretting::consistency_residual",
+                    "q_sign", q_sign, "q_sign = +1 or -1", "the direction of Q");
+    return q_sign > Real(0) ? consistency_residual(alpha, eps, beta_over_f, bulk_term)
+                            : -consistency_residual(alpha, -eps, beta_over_f, bulk_term);
+}
+
+/// Residual of eqn (10a) for a solved stick zone, in its own sign of Q (see above); zero to
+/// round-off.
+template <class Real>
+Real consistency_residual(const stick_zone<Real>& s) {
+    return consistency_residual(s.alpha, s.eps, s.lambda, Real(0), s.sign);
 }
 
 }  // namespace fretting

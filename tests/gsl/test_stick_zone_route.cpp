@@ -1,0 +1,209 @@
+// The closed forms against the paper's own numerical route (GSL): (alpha, eps) from eqns
+// (10a) + (12) by quadrature and root finding, q from eqn (8) by QAWC, eqn (12) nested;
+// physics by quadrature: equilibrium, the stick condition of eqn (1b), Table 1.
+#include "catch.hpp"
+
+#include <fretting/gsl/adapter.hpp>
+#include <fretting/gsl/stick_zone_route.hpp>
+#include <fretting/shear.hpp>
+#include <fretting/stick_zone.hpp>
+#include <fretting/tangential_force.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace fg = fretting::gsl;
+
+namespace {
+constexpr double eps_d = 2.220446049250313e-16;
+const double pi_d = fretting::pi<double>();
+
+// Eqn (9), restored signs, as a function of the (rounded) alpha, eps themselves: the
+// comparison with eqn (8) at identical inputs.
+double eqn9_at(double alpha, double eps, double t) {
+    const double xm = 1 - eps + std::sqrt(((1 - eps) - alpha) * ((1 - eps) + alpha));
+    const double xp = 1 + eps + std::sqrt(((1 + eps) - alpha) * ((1 + eps) + alpha));
+    const double w = alpha * std::sqrt((1 - t) * (1 + t));
+    return 1 - 2 / pi_d * (std::atan(w / (xm + alpha * t)) + std::atan(w / (xp - alpha * t)));
+}
+
+struct grid_point {
+    double tau, lambda;
+};
+std::vector<grid_point> grid() {
+    std::vector<grid_point> g;
+    const double taus[] = {1.0, 1 - 1e-12, 1 - 1e-9, 1 - 1e-6, 0.99, 0.9,
+                           0.7, 0.5,       0.3,      0.1,      1e-3, 1e-6};
+    const double lams[] = {0.0, 1e-7, -1e-7, 0.05, -0.05, 0.154, -0.154, 0.3, -0.3, 1.0, -1.0};
+    for (double t : taus)
+        for (double l : lams)
+            if (t >= fretting::validity_limit(l)) g.push_back({t, l});
+    // near the validity boundary (the stick zone close to an edge); 1e-9 is in the separate
+    // test case below
+    for (double l : {-0.6, -0.154, 0.05, 0.3})
+        for (double rel : {1e-6, 1e-3}) g.push_back({fretting::validity_limit(l) * (1 + rel), l});
+    // negative Q
+    g.push_back({-0.7, -0.154});
+    g.push_back({-0.2, 0.1});
+    return g;
+}
+}  // namespace
+
+TEST_CASE("closed-form stick zone agrees with the route (10a)+(12) to 1e-10", "[gsl][route]") {
+    double max_a = 0, max_e = 0, max_est = 0;
+    for (const grid_point& p : grid()) {
+        const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+        const fg::route_stick_zone r = fg::solve_stick_zone_route(p.tau, p.lambda);
+        INFO("tau = " << p.tau << " lambda = " << p.lambda << " alpha = " << s.alpha << " route "
+                      << r.alpha << " +- " << r.alpha_abserr << ", eps = " << s.eps << " route "
+                      << r.eps << " +- " << r.eps_abserr);
+        CHECK(std::abs(r.alpha - s.alpha) <= 1e-10);
+        CHECK(std::abs(r.eps - s.eps) <= 1e-10);
+        CHECK(r.alpha_abserr <= 1e-10);
+        CHECK(r.eps_abserr <= 1e-10);
+        max_a = std::max(max_a, std::abs(r.alpha - s.alpha));
+        max_e = std::max(max_e, std::abs(r.eps - s.eps));
+        max_est = std::max({max_est, r.alpha_abserr, r.eps_abserr});
+    }
+    WARN("route vs closed form: max |d alpha| = " << max_a / eps_d
+                                                  << " eps, max |d eps| = " << max_e / eps_d
+                                                  << " eps, largest GSL estimate " << max_est);
+}
+
+TEST_CASE("route within 1e-9 (relative) of the validity boundary: resolution limit",
+          "[gsl][route]") {
+    // At |tau| = L (1 + 1e-9) the gap between the stick zone and the contact edge is
+    // 1 - |eps| - alpha = alpha phi^2 / 2 with phi = atanh|tau| - atanh L ~ 1e-9: about 1e-19,
+    // below the resolution of a double near 1 (1.1e-16). The route works in (alpha, eps), and
+    // eqn (12) depends on the gap like sqrt(gap) (the log end singularity of eqn 8), so the
+    // rounding of the gap alone moves alpha by ~sqrt(1e-16)/100: measured 5e-10. The route
+    // cannot reach 1e-10 here in double, whatever its quadrature tolerance; the closed form
+    // works from tau and holds 1e-14 relative there (tests/mp). (Fix: parametrise the route by
+    // the gap; not done.)
+    double worst = 0;
+    for (double l : {-0.6, -0.154, 0.05, 0.3}) {
+        const double tau = fretting::validity_limit(l) * (1 + 1e-9);
+        const auto s = fretting::solve_stick_zone(tau, l);
+        const fg::route_stick_zone r = fg::solve_stick_zone_route(tau, l);
+        worst = std::max({worst, std::abs(r.alpha - s.alpha), std::abs(r.eps - s.eps)});
+        CHECK(std::abs(r.alpha - s.alpha) <= 1e-8);
+        CHECK(std::abs(r.eps - s.eps) <= 1e-8);
+    }
+    WARN("route at 1e-9 from the validity boundary: max error " << worst);
+}
+
+TEST_CASE("eqn (9) agrees with eqn (8) by QAWC to 1e-10", "[gsl][route][shear]") {
+    const double ts[] = {-1 + 1e-12, -0.999, -0.9, -0.5,    -0.1,     0.0,
+                         0.3,        0.7,    0.95, 0.99999, 1 - 1e-12};
+    double max_same = 0, max_tau = 0;
+    for (const grid_point& p : grid()) {
+        const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+        if (s.alpha == 0) continue;  // full slip: no stick zone
+        for (double t : ts) {
+            const fg::integration_result q = fg::shear_route(s.alpha, s.eps_pos, p.lambda, t);
+            const double closed = fretting::shear_stick_zone(s, t);
+            const double same = eqn9_at(s.alpha, s.eps_pos, t);
+            INFO("tau = " << p.tau << " lambda = " << p.lambda << " t = " << t << " eqn (8) "
+                          << q.value << " +- " << q.abserr << ", eqn (9) " << closed);
+            CHECK(q.abserr <= 1e-11);
+            // eqn (8) vs eqn (9) at the same (alpha, eps): the signs of eqn (9)
+            CHECK(std::abs(q.value - same) <= 1e-10);
+            max_same = std::max(max_same, std::abs(q.value - same));
+            // vs the library's tau-based form. Near tau -> 0 and near the validity boundary
+            // a gap 1 - |eps| - alpha is small and the double (alpha, eps) carry their rounding
+            // in it (relative eps_d / gap), which quadrature and eqn (9)-in-alpha inherit: the
+            // tau-based form does not (tests/mp). Compare where the rounding of (alpha, eps)
+            // moves eqn (9) by less than 1e-11 (its sensitivity, measured with 4-ulp steps).
+            const double sens =
+                std::abs(eqn9_at(s.alpha * (1 + 4 * eps_d), s.eps_pos, t) - same) +
+                std::abs(
+                    eqn9_at(s.alpha, s.eps_pos + 4 * eps_d * (std::abs(s.eps_pos) + 1e-300), t) -
+                    same);
+            if (sens < 1e-11) {
+                CHECK(std::abs(q.value - closed) <= 1e-10);
+                max_tau = std::max(max_tau, std::abs(q.value - closed));
+            }
+        }
+    }
+    WARN("eqn (8) by QAWC vs eqn (9): max " << max_same / eps_d << " eps (same alpha, eps), "
+                                            << max_tau / eps_d << " eps (tau-based form)");
+}
+
+TEST_CASE("eqn (12) literally (nested QAWC in QAG) equals the closed form", "[gsl][route]") {
+    for (const grid_point& p :
+         {grid_point{0.9, -0.198}, grid_point{0.5, -0.11}, grid_point{0.3, 0.0},
+          grid_point{0.999, 0.3}, grid_point{0.06, -0.03}}) {
+        const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+        const fg::integration_result n = fg::tangential_force_nested(s.alpha, s.eps_pos);
+        const double closed = fretting::tangential_force_coefficient(s.alpha, s.eps_pos);
+        INFO("tau = " << p.tau << " lambda = " << p.lambda << " nested " << n.value << " +- "
+                      << n.abserr << " closed " << closed);
+        CHECK(std::abs(n.value - closed) <= 1e-10);
+        CHECK(std::abs(n.value - p.tau) <= 1e-10);
+        const fg::integration_result j = fg::tangential_force_quadrature(s.alpha, s.eps_pos);
+        CHECK(std::abs(j.value - closed) <= 1e-12);
+    }
+}
+
+TEST_CASE("Table 1 by the paper's route", "[gsl][route][paper]") {
+    const double alpha_paper[] = {0.000, 0.416, 0.579, 0.695, 0.784, 0.854};
+    const double eps_paper[] = {-0.334, -0.273, -0.217, -0.167, -0.123, -0.086};
+    const double taus[] = {1.0, 0.9, 0.8, 0.7, 0.6, 0.5};
+    for (int i = 0; i < 6; ++i) {
+        const double f = 1 / (2 * taus[i]);
+        const fg::route_stick_zone r = fg::solve_stick_zone_route(taus[i], -0.11 / f);
+        INFO("f = " << f << " alpha = " << r.alpha << " eps = " << r.eps);
+        CHECK(std::abs(r.alpha - alpha_paper[i]) < 0.002);
+        CHECK(std::abs(r.eps - eps_paper[i]) < 0.002);
+    }
+}
+
+TEST_CASE("equilibrium: the integral of q over the contact is Q", "[gsl][physics]") {
+    for (const grid_point& p : grid()) {
+        const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+        auto q = [&](double xi) { return fretting::shear(s, xi); };
+        const double lo = std::max(-1.0, s.lower()), hi = std::min(1.0, s.upper());
+        double total = (lo + 1) * s.sign + (1 - hi) * s.sign;  // slip zones, eqn (4)
+        double err = 0;
+        if (hi > lo) {
+            const fg::integration_result r = fg::qags(q, lo, hi, {1e-14, 1e-13, 2000});
+            total += r.value;
+            err = r.abserr;
+        }
+        INFO("tau = " << p.tau << " lambda = " << p.lambda << " int q dxi / 2 = " << total / 2
+                      << " +- " << err);
+        CHECK(std::abs(total / 2 - p.tau) <= 1e-12 + err);
+    }
+}
+
+TEST_CASE("stick condition: the slip gradient of eqn (1b) vanishes in the stick zone",
+          "[gsl][physics]") {
+    // (dg/dx)/(A f p0) = (1/pi) PV int q(s)/(xi - s) ds + lambda, by QAWC over the stick zone
+    // and ordinary quadrature of the slip zones (q = +-1).
+    for (const grid_point& p :
+         {grid_point{0.5, -0.11}, grid_point{0.9, -0.198}, grid_point{0.3, 0.0},
+          grid_point{0.7, 0.3}, grid_point{-0.6, 0.2}, grid_point{0.35, -0.2}}) {
+        const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+        auto q = [&](double xi) { return fretting::shear(s, xi); };
+        const double lo = s.lower(), hi = s.upper();
+        for (double u : {0.05, 0.3, 0.5, 0.8, 0.97}) {
+            const double xi = lo + u * (hi - lo);
+            const fg::integration_result pv = fg::qawc(q, lo, hi, xi, {1e-13, 1e-11, 2000});
+            // int over the slip zones of s/(xi - s'): ln|xi - s'| exactly, times +-1
+            const double slip =
+                s.sign * (std::log((xi + 1) / (xi - lo)) + std::log((hi - xi) / (1 - xi)));
+            const double gradient = (-pv.value + slip) / pi_d + p.lambda;
+            INFO("tau = " << p.tau << " lambda = " << p.lambda << " xi = " << xi
+                          << " dg/dx = " << gradient << " (QAWC +- " << pv.abserr << ")");
+            CHECK(std::abs(gradient) <= 1e-10);
+        }
+    }
+}
+
+TEST_CASE("the route refuses what the closed form refuses", "[gsl][route][errors]") {
+    CHECK_THROWS_AS(fg::solve_stick_zone_route(1.5, 0.0), fretting::input_error);
+    CHECK_THROWS_AS(fg::solve_stick_zone_route(0.0, 0.1), fretting::input_error);
+    CHECK_THROWS_AS(fg::solve_stick_zone_route(0.1, -0.3), fretting::input_error);
+    CHECK_THROWS_AS(fg::shear_route(0.5, 0.0, 0.0, 1.5), fretting::input_error);
+}
