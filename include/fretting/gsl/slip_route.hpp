@@ -1,0 +1,212 @@
+// fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The paper's numerical route for the slip, eqn (15), by GSL quadrature: an independent check
+// of the closed forms of slip.hpp (which it does not use).
+//
+//   (1/(A f p0)) dg/dx = lambda + (1/pi) ln((1 - eps + x)/(1 + eps - x))
+//                        - (1/pi^3) int_{-1}^{1} sqrt(1 - s^2) I(alpha, eps, s) / (x/b - s) ds,
+//   sqrt(1 - s^2) I(alpha, eps, s) = 2 pi K(s),
+//   K(s) = atan(alpha sqrt(1 - s^2)/(x- + alpha s)) + atan(alpha sqrt(1 - s^2)/(x+ - alpha s)),
+//
+// (paper coordinates a = 1, x from the stick-zone centre, x-+ as printed below eqn (8)). The
+// slip is g(x) = int_{+-b}^{x} dg/dx; its stick-zone term is integrated over x inside the
+// s-integral (Fubini), int_{xs}^{x} dv/(v/b - s) = b ln((x/b - s)/(xs/b - s)), so every g is
+// two one-dimensional QAGS integrals:
+//
+//   g = lambda (x - xs) + (1/pi) int_{xs}^{x} ln((1 - eps + v)/(1 + eps - v)) dv
+//       - (2 alpha / pi^2) int_{-1}^{1} K(s) ln((X - s)/(Xs - s)) ds,   X = x/b, Xs = +-1.
+// Tolerance: epsrel 1e-12 per integral (1e-13 meets GSL's roundoff limit in some cases).
+//
+// Positive problem (Q > 0); a negative Q is the mirror image with g negated, as in slip.hpp.
+#ifndef FRETTING_GSL_SLIP_ROUTE_HPP
+#define FRETTING_GSL_SLIP_ROUTE_HPP
+
+#include <fretting/gsl/adapter.hpp>
+#include <fretting/slip.hpp>
+#include <fretting/stick_zone.hpp>
+
+#include <cmath>
+
+namespace fretting {
+namespace gsl {
+
+/// A quadrature value with GSL's error estimate (sum of the estimates of the parts).
+struct slip_route_result {
+    double value;
+    double abserr;
+};
+
+namespace detail {
+
+struct route_frame {
+    double alpha, eps, lambda, xm, xp;
+};
+
+inline route_frame make_route_frame(const stick_zone<double>& s) {
+    const double e = s.eps_pos, al = s.alpha;
+    // x-+ as defined below eqn (8); x-+ = alpha / r1,2 from the stick zone's own derived members
+    // (stick_zone.hpp), which keep full accuracy when the stick zone is next to an edge, where
+    // the printed 1 -+ eps + sqrt((1 -+ eps)^2 - alpha^2) from the rounded alpha, eps would not.
+    const double xm = al > 0 ? al / s.r1 : 2.0 * (1.0 - e);
+    const double xp = al > 0 ? al / s.r2 : 2.0 * (1.0 + e);
+    return {al, e, s.lambda, xm, xp};
+}
+
+/// K(s) = sqrt(1 - s^2) I(alpha, eps, s) / (2 pi), the arctangent form of I quoted below eqn (8).
+inline double stick_kernel(const route_frame& fr, double s) {
+    const double r = fr.alpha * std::sqrt((1.0 - s) * (1.0 + s));
+    return std::atan(r / (fr.xm + fr.alpha * s)) + std::atan(r / (fr.xp - fr.alpha * s));
+}
+
+/// QAGS; where GSL reports that roundoff stops it short of tol.epsrel (GSL_EROUND, GSL_ESING), the
+/// tolerance is relaxed tenfold (at most twice), then GSL's value is accepted when its own error
+/// estimate is within 1e-10 relative; otherwise the gsl_error propagates.
+template <class F>
+integration_result qags_robust(F&& f, double lo, double hi, tolerances tol) {
+    for (int attempt = 0;; ++attempt) {
+        try {
+            return qags(f, lo, hi, tol);
+        } catch (const gsl_error& e) {
+            const bool roundoff = e.status() == GSL_EROUND || e.status() == GSL_ESING;
+            if (!roundoff) throw;
+            if (attempt >= 2) {
+                // GSL's estimate says the value is good to 1e-10 (or to epsabs): take it.
+                if (std::isfinite(e.value()) &&
+                    e.abserr() <= std::fmax(tol.epsabs, 1e-10 * std::fabs(e.value()))) {
+                    return {e.value(), e.abserr(), 0};
+                }
+                throw;
+            }
+            tol.epsrel *= 10;
+        }
+    }
+}
+
+/// int over [-1, 0] and [0, 1], each split geometrically towards its end (-1, +1) at distances
+/// 10^k d from it (d = d_lower, d_upper > 0): resolves near-singularities of width d at the
+/// ends, which QAGS alone under-resolves: the kernel 1/(X - s) or ln(X - s) at X = +-(1 + d),
+/// and the boundary layer of K(s) of width (x-+ - alpha)/alpha when the stick zone is next to an
+/// edge. Each piece after the first needs only the relative tolerance of the sum so far.
+template <class F>
+integration_result qags_graded(F&& f, double d_lower, double d_upper, tolerances tol) {
+    integration_result total{0.0, 0.0, 0};
+    for (int side = 0; side < 2; ++side) {
+        const double sgn = side == 0 ? -1.0 : 1.0;
+        const double d = side == 0 ? d_lower : d_upper;
+        // distances 0 < d < 10 d < ... < 10^(n-1) d < 0.1, then 1
+        int n = 0;
+        while (n < 400 && d * std::pow(10.0, n) < 0.1) ++n;
+        for (int k = n; k >= 0; --k) {
+            const double outer = k == n ? 1.0 : d * std::pow(10.0, k);
+            const double inner = k == 0 ? 0.0 : d * std::pow(10.0, k - 1);
+            if (!(outer > inner)) continue;
+            const double a = sgn > 0 ? 1.0 - outer : -1.0 + inner;
+            const double b = sgn > 0 ? 1.0 - inner : -1.0 + outer;
+            tolerances t = tol;
+            t.epsabs = std::fmax(tol.epsabs, 0.1 * tol.epsrel * std::fabs(total.value));
+            const integration_result r = qags_robust(f, a, b, t);
+            total.value += r.value;
+            total.abserr += r.abserr;
+            total.evaluations += r.evaluations;
+        }
+    }
+    return total;
+}
+
+/// Widths of the near-singularities of the stick-zone kernel at s = -1, +1 (see qags_graded).
+inline void kernel_widths(const route_frame& fr, double X, double& d_lower, double& d_upper) {
+    d_lower = (fr.xm - fr.alpha) / fr.alpha;
+    d_upper = (fr.xp - fr.alpha) / fr.alpha;
+    if (X > 0) d_upper = std::fmin(d_upper, X - 1.0);
+    if (X < 0) d_lower = std::fmin(d_lower, -X - 1.0);
+    d_lower = std::fmax(d_lower, 1e-300);
+    d_upper = std::fmax(d_upper, 1e-300);
+}
+
+}  // namespace detail
+
+/// Eqn (15) by quadrature: (dg/dx)/(A f p0) at pad-centred xi, 0 in the stick zone (as
+/// fretting::slip_gradient). |xi| < 1.
+inline slip_route_result slip_gradient_route(const stick_zone<double>& s, double xi,
+                                             tolerances tol = {0.0, 1e-12, 1000}) {
+    fretting::detail::require(std::isfinite(xi) && std::fabs(xi) < 1.0,
+                              "fretting::gsl::slip_gradient_route", "xi", xi, "-1 < xi < 1");
+    const detail::route_frame fr = detail::make_route_frame(s);
+    const double u = s.sign * xi + fr.eps;
+    if (fr.alpha > 0.0 && std::fabs(u) <= fr.alpha) return {0.0, 0.0};
+    const double pi = fretting::pi<double>();
+    double stick = 0, err = 0;
+    if (fr.alpha > 0.0) {
+        const double X = u / fr.alpha;
+        double dl = 0, du = 0;
+        detail::kernel_widths(fr, X, dl, du);
+        const integration_result r = detail::qags_graded(
+            [&](double t) { return detail::stick_kernel(fr, t) / (X - t); }, dl, du, tol);
+        stick = 2.0 / (pi * pi) * r.value;
+        err = 2.0 / (pi * pi) * r.abserr;
+    }
+    const double xp = s.sign * xi;  // 1 - eps + x = 1 + xp, 1 + eps - x = 1 - xp (exact)
+    const double value = fr.lambda + std::log((1.0 + xp) / (1.0 - xp)) / pi - stick;
+    return {value, err};
+}
+
+/// g/(A f p0 a) at pad-centred xi (|xi| <= 1) by quadrature of eqn (15) from the stick-zone end
+/// on the side of xi (the stick point at full slip); 0 in the stick zone.
+inline slip_route_result slip_route(const stick_zone<double>& s, double xi,
+                                    tolerances tol = {0.0, 1e-12, 1000}) {
+    fretting::detail::require(std::isfinite(xi) && std::fabs(xi) <= 1.0,
+                              "fretting::gsl::slip_route", "xi", xi, "-1 <= xi <= 1");
+    const detail::route_frame fr = detail::make_route_frame(s);
+    const double u = s.sign * xi + fr.eps;
+    if (fr.alpha > 0.0 && std::fabs(u) <= fr.alpha) return {0.0, 0.0};
+    const double pi = fretting::pi<double>();
+    const double us = u > 0 ? fr.alpha : -fr.alpha;
+    // Elementary terms (the uniform shear f p0 over the contact and beta p0) integrated
+    // analytically: int ln((1 + x)/(1 - x)) dx = [Y ln Y + Z ln Z], Y = 1 + x, Z = 1 - x, the
+    // differences over [xs, xp] formed without cancellation (y2 ln y2 - y1 ln y1 =
+    // h ln y2 + y1 log1p(h/y1)); the exact 1 -+ xp at the contact edges. Only the stick-zone
+    // term, the one under test, is left to quadrature.
+    const double xs = us - fr.eps, xp = s.sign * xi, D = u - us;
+    const auto plogp_diff = [](double y1, double y2) {  // y2 ln y2 - y1 ln y1, y1, y2 >= 0
+        if (y2 == 0.0) return y1 == 0.0 ? 0.0 : -y1 * std::log(y1);
+        if (y1 == 0.0) return y2 * std::log(y2);
+        const double h = (y2 - y1) / y1;
+        if (std::fabs(h) > 0.5) return y2 * std::log(y2) - y1 * std::log(y1);
+        return (y2 - y1) * std::log(y2) + y1 * std::log1p(h);
+    };
+    // [F]_{xs}^{xp}, F = Y ln Y + Z ln Z: the exact 1 - xp (right zone) or 1 + xp (left zone)
+    // at the end nearer to the contact edge, the other end by adding |D|
+    const double elem =
+        D > 0 ? plogp_diff(1.0 + xs, (1.0 + xs) + D) + plogp_diff((1.0 - xp) + D, 1.0 - xp)
+              : plogp_diff((1.0 + xp) - D, 1.0 + xp) + plogp_diff(1.0 - xs, (1.0 - xs) - D);
+    double value = fr.lambda * D + elem / pi;
+    double err = 0.0;
+    if (fr.alpha > 0.0) {
+        // ln((X - s)/(Xs - s)) = log1p((X - Xs)/(Xs - s)) with X - Xs = (x - xs)/b formed
+        // directly: the plain ratio loses ~1/(X - Xs) next to the stick-zone end.
+        const double Xs = us / fr.alpha, dX = D / fr.alpha;
+        double dl = 0, du = 0;
+        detail::kernel_widths(fr, Xs + dX, dl, du);
+        const integration_result r = detail::qags_graded(
+            [&](double t) {
+                const double k = detail::stick_kernel(fr, t);
+                return k == 0.0 ? 0.0 : k * std::log1p(dX / (Xs - t));  // K(+-1) = 0
+            },
+            dl, du, tol);
+        value -= 2.0 * fr.alpha / (pi * pi) * r.value;
+        err += 2.0 * fr.alpha / (pi * pi) * r.abserr;
+    }
+    return {s.sign * value, err};
+}
+
+/// Both edge slips g(-1), g(+1) by the route.
+inline edge_slips<double> edge_slip_route(const stick_zone<double>& s,
+                                          tolerances tol = {0.0, 1e-12, 1000}) {
+    return {slip_route(s, -1.0, tol).value, slip_route(s, 1.0, tol).value};
+}
+
+}  // namespace gsl
+}  // namespace fretting
+
+#endif

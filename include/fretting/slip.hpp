@@ -1,0 +1,372 @@
+// fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
+// SPDX-License-Identifier: MIT
+//
+// Slip (relative tangential displacement g) of the worn flat contact, eqns (15)-(20), in
+// closed form everywhere: full slip (eqns 16-19) and partial slip (eqn 15 integrated exactly).
+// Derivation and numerics: docs/slip.md.
+//
+// Units: g in A f p0 a, dg/dx in A f p0; xi = (x - e)/a pad-centred, contact [-1, 1].
+// Signs: g has the direction of Q in both slip zones (g > 0 for Q > 0), 0 in the stick zone.
+//
+// Positive problem (Q > 0; a negative Q is the mirror image xi -> -xi with g negated). With
+// u = x/a measured from the stick-zone centre (u = xi + eps), th = tanh(gamma/2),
+// gamma = pi lambda, t = |tau|:
+//   x- = (1 + t)(1 - th),  x+ = (1 + t)(1 + th),  s-+ = sqrt((1 -+ eps)^2 - alpha^2) = t -+ th,
+//   w = u + sgn(u) sqrt(u^2 - alpha^2),  w' = alpha^2 / w  (w = alpha zeta, zeta the inverse
+//   Joukowski map of u/alpha),
+//   A1 = ln((x- + w)/(x- + w')),  A2 = ln((x+ - w)/(x+ - w')),  L = ln|w/alpha| = acosh|u/alpha|,
+//   pi dg/dx   = A1 - A2                                                  (eqn 15 in closed form)
+//   pi g       = (1 + xi) A1 + (1 - xi) A2 - 2 (1 - t) L                  (g = 0 at u = +-alpha)
+//   pi g(-1)   = (1 + t) ln((1 + t)/(1 + th)) + (1 - t) ln((1 - t)/(1 - th))   (leading edge)
+//   pi g(+1)   = (1 + t) ln((1 + t)/(1 - th)) + (1 - t) ln((1 - t)/(1 + th))   (trailing edge)
+//   pi g0(xi)  = (1 + xi) ln((1 + xi)/(1 - eps0)) + (1 - xi) ln((1 - xi)/(1 + eps0))  (eqn 17)
+// Near a stick-zone end the terms of pi g cancel (g ~ (u - alpha)^(3/2)); there the exact
+// half-angle form of docs/slip.md ("Near the stick zone") is used instead.
+#ifndef FRETTING_SLIP_HPP
+#define FRETTING_SLIP_HPP
+
+#include <fretting/constants.hpp>
+#include <fretting/error.hpp>
+#include <fretting/stick_zone.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace fretting {
+
+/// Slip at the two contact edges, g/(A f p0 a): leading edge xi = -1, trailing edge xi = +1.
+template <class Real = double>
+struct edge_slips {
+    Real leading;
+    Real trailing;
+};
+
+namespace detail {
+
+/// atanh(x) - x for |x| < 1 (series below |x| = 1/2, no cancellation).
+template <class Real>
+Real atanh_minus_x(const Real& x) {
+    using std::abs;
+    using std::atanh;
+    const Real half = Real(1) / Real(2);
+    if (!(abs(x) < half)) return atanh(x) - x;
+    const Real x2 = x * x;
+    const Real tiny = std::numeric_limits<Real>::epsilon() / Real(8);
+    Real power = x * x2;  // x^(2k+1)
+    Real sum = power / Real(3);
+    for (int k = 2; k < 400; ++k) {
+        power *= x2;
+        const Real term = power / Real(2 * k + 1);
+        sum += term;
+        if (abs(term) <= tiny * abs(sum)) break;
+    }
+    return sum;
+}
+
+/// R(a) - R(b), R(x) = atanh(x) - x, for |a|, |b| < 1 given a - b accurately:
+/// atanh(a) - atanh(b) = atanh((a - b)/(1 - a b)), so R(a) - R(b) = R(d) + (a - b) a b/(1 - a b),
+/// d = (a - b)/(1 - a b).
+template <class Real>
+Real atanh_difference(const Real& a, const Real& b, const Real& a_minus_b) {
+    const Real one_minus_ab = Real(1) - a * b;
+    return atanh_minus_x(a_minus_b / one_minus_ab) + a_minus_b * a * b / one_minus_ab;
+}
+
+/// log(1 + x) - x for x > -1, without cancellation for small |x|:
+/// log1p(x) = 2 atanh(s), s = x/(2 + x), so log1p(x) - x = -x^2/(2 + x) + 2 (atanh(s) - s).
+template <class Real>
+Real log1p_minus_x(const Real& x) {
+    using std::abs;
+    using std::log1p;
+    const Real half = Real(1) / Real(2);
+    if (!(abs(x) < half)) return log1p(x) - x;
+    const Real two(2);
+    return -x * x / (two + x) + two * atanh_minus_x(x / (two + x));
+}
+
+/// (1 + t) ln((1 + t)/(1 + c)) + (1 - t) ln((1 - t)/(1 - c)) >= 0 for |t| <= 1, |c| < 1, given
+/// 1 -+ t and 1 -+ c accurately. Zero of second order at t = c (no cancellation there).
+template <class Real>
+Real edge_entropy(const Real& t, const Real& one_plus_t, const Real& one_minus_t, const Real& c,
+                  const Real& one_plus_c, const Real& one_minus_c) {
+    using std::abs;
+    using std::log;
+    using std::min;
+    const Real two(2), half = Real(1) / Real(2);
+    const Real d = t - c;
+    if (abs(d) <= half * min(one_plus_c, one_minus_c)) {
+        const Real x = d / one_plus_c, y = -d / one_minus_c;
+        return two * d * d / (one_plus_c * one_minus_c) + one_plus_t * log1p_minus_x(x) +
+               one_minus_t * log1p_minus_x(y);
+    }
+    Real r(0);
+    if (one_plus_t > Real(0)) r += one_plus_t * log(one_plus_t / one_plus_c);
+    if (one_minus_t > Real(0)) r += one_minus_t * log(one_minus_t / one_minus_c);
+    return r;
+}
+
+/// ln cosh(y) = log1p(2 sinh(y/2)^2), accurate for small and large |y|.
+template <class Real>
+Real log_cosh(const Real& y) {
+    using std::log1p;
+    using std::sinh;
+    const Real sh = sinh(y / Real(2));
+    return log1p(Real(2) * sh * sh);
+}
+
+/// Quantities of the positive problem shared by the slip evaluators.
+template <class Real>
+struct slip_frame {
+    Real t, one_minus_t, one_plus_t;     // |tau|
+    Real th, one_minus_th, one_plus_th;  // tanh(gamma/2)
+    Real alpha, eps;                     // alpha, eps_pos
+    Real xm, xp, sm, sp;                 // x-, x+, s- = t - th, s+ = t + th
+};
+
+template <class Real>
+slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
+    using std::abs;
+    using std::exp;
+    using std::tanh;
+    const Real one(1), two(2);
+    const Real pi = fretting::pi<Real>();
+    slip_frame<Real> fr{};
+    fr.t = abs(s.tau);
+    fr.one_minus_t = s.one_minus_tau;
+    fr.one_plus_t = one + fr.t;
+    const Real gamma = pi * s.lambda;
+    fr.th = tanh(gamma / two);
+    fr.one_minus_th = two / (one + exp(gamma));  // 1 - tanh(gamma/2), no cancellation
+    fr.one_plus_th = two / (one + exp(-gamma));
+    fr.alpha = s.alpha;
+    fr.eps = s.eps_pos;
+    // x-+ = (1 + t)(1 -+ th) and s-+ = t -+ th exactly (docs/slip.md): well conditioned also
+    // when the stick zone is next to an edge, where sqrt((1 -+ eps)^2 - alpha^2) from the
+    // rounded alpha, eps would lose ~1/s-+ (docs/slip.md, "Conditioning").
+    fr.xm = fr.one_plus_t * fr.one_minus_th;
+    fr.xp = fr.one_plus_t * fr.one_plus_th;
+    fr.sm = fr.t - fr.th;
+    fr.sp = fr.t + fr.th;
+    return fr;
+}
+
+/// Slip pi g and gradient pi dg/dv in one slip zone of the positive problem, written for the
+/// right zone (u > alpha, towards the trailing edge) with v = |u|. The left zone is the same
+/// with (x-, 1 - eps, s-) and (x+, 1 + eps, s+) swapped and the gradient negated:
+///   xP, xQ  : x at the far / the near contact edge of the zone (right zone: x-, x+),
+///   cQ      : 1 + eps for the right zone (the near edge is at v = cQ),
+///   sP, sQ  : s- and s+ for the right zone,
+///   m, n    : 1 - xi and 1 + xi for the right zone (distance to the near / far edge).
+template <class Real>
+struct zone_value {
+    Real slip_pi;      // pi g/(A f p0 a) >= 0
+    Real gradient_pi;  // pi dg/dv/(A f p0), v = |u| (>= 0)
+};
+
+template <class Real>
+zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real& m, const Real& n,
+                           const Real& xP, const Real& xQ, const Real& cQ, const Real& sP,
+                           const Real& sQ) {
+    using std::atanh;
+    using std::log;
+    using std::log1p;
+    using std::min;
+    using std::sqrt;
+    const Real zero(0), one(1), two(2), four(4), half = one / two;
+    const Real alpha = fr.alpha;
+    if (!(sQ > zero) || !(v > alpha)) return {zero, zero};  // empty zone or its stick end
+    const Real vm = v - alpha;
+    const Real T = sqrt(vm / (v + alpha));  // tanh(theta/2), cosh(theta) = v/alpha
+    if (T <= half) {
+        // Half-angle form (docs/slip.md, "Near the stick zone"): x = alpha e^p etc.,
+        // tP = tanh(p/2) = (xP - alpha)/(xP + alpha), tQ likewise; the first-order terms of the
+        // plain form cancel exactly and are removed analytically.
+        const Real tP = two * xP * sP / ((xP + alpha) * (xP + alpha));
+        const Real tQ = two * xQ * sQ / ((xQ + alpha) * (xQ + alpha));
+        // 1/tQ - tP = 2 alpha (x- + x+) / ((xP + alpha)(xQ - alpha)), xQ - alpha = 2 xQ sQ/(xQ +
+        // alpha)
+        const Real k = alpha * (xP + xQ) * (xQ + alpha) / ((xP + alpha) * xQ * sQ);
+        const Real rq = min(T / tQ, one);
+        // 4 t R(T) - 2 n R(tP T) - 2 m R(T/tQ) regrouped with 2n + 2m = 4 as differences
+        // R(a) - R(b), each formed from the exact a - b (1 - tP = 2 alpha/(xP + alpha)), so that
+        // near full slip (tP, tQ -> 1) the O(1) terms do not cancel.
+        const Real one_minus_tP = two * alpha / (xP + alpha);
+        const Real one_minus_tQ = two * alpha / (xQ + alpha);
+        Real g = two * T * vm * k + two * n * atanh_difference(T, tP * T, T * one_minus_tP) -
+                 four * fr.one_minus_t * atanh_minus_x(T);
+        if (m > zero && rq < one) {
+            g += two * m * atanh_difference(T, rq, -T * one_minus_tQ / tQ);
+        }
+        const Real denom = one - T * T * tP / tQ;
+        const Real grad = (m > zero && denom > zero) ? two * atanh(min(T * k / denom, one))
+                                                     : std::numeric_limits<Real>::infinity();
+        return {g, grad};
+    }
+    const Real S = sqrt(vm * (v + alpha));
+    const Real w = v + S;
+    const Real wp = alpha * alpha / w;
+    const Real A1 = log1p(two * S / (xP + wp));
+    const Real arg2 = -two * S / (xQ - wp);
+    Real A2;
+    if (arg2 >= -half) {
+        A2 = log1p(arg2);
+    } else {
+        // xQ - w = m (1 + (cQ + v)/(sQ + S)): no cancellation near the contact edge.
+        const Real near = m * (one + (cQ + v) / (sQ + S));
+        A2 = near > zero ? log(near / (xQ - wp)) : -std::numeric_limits<Real>::infinity();
+    }
+    const Real L = log1p((vm + S) / alpha);  // acosh(v/alpha)
+    Real g = n * A1 - two * fr.one_minus_t * L;
+    if (m > zero) g += m * A2;
+    return {g, A1 - A2};
+}
+
+/// pi g and pi dg/dxi of the positive problem at pad-centred xi (|xi| <= 1).
+template <class Real>
+zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
+    using std::log1p;
+    const Real zero(0), one(1);
+    const Real m_right = one - xi, n_right = one + xi;
+    if (fr.alpha == zero) {
+        // Full slip, eqns (16), (17): stick point u = 0, xi = -eps0.
+        const Real c = -fr.eps;
+        const Real g = edge_entropy(xi, n_right, m_right, c, one + c, one - c);
+        const Real d = xi + fr.eps;
+        const Real half = one / Real(2), x1 = d / (one - fr.eps), x2 = -d / (one + fr.eps);
+        using std::abs;
+        using std::log;
+        // log1p near the stick point; the exact 1 -+ xi near the contact edges
+        const Real l1 = abs(x1) < half ? log1p(x1) : log(n_right / (one - fr.eps));
+        const Real l2 = abs(x2) < half ? log1p(x2) : log(m_right / (one + fr.eps));
+        const Real grad = l1 - l2;
+        return {g, grad};
+    }
+    const Real u = xi + fr.eps;
+    if (u > fr.alpha) {
+        return zone_slip(fr, u, m_right, n_right, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp);
+    }
+    if (u < -fr.alpha) {
+        zone_value<Real> r =
+            zone_slip(fr, -u, n_right, m_right, fr.xp, fr.xm, one - fr.eps, fr.sp, fr.sm);
+        r.gradient_pi = -r.gradient_pi;
+        return r;
+    }
+    return {zero, zero};  // stick zone
+}
+
+template <class Real>
+void check_xi(const char* function, const Real& xi) {
+    using std::abs;
+    require(is_finite(xi) && abs(xi) <= Real(1), function, "xi", xi, "-1 <= xi <= 1",
+            "pad-centred position x/a inside the contact");
+}
+
+template <class Real>
+void check_eps0(const char* function, const Real& eps0) {
+    using std::abs;
+    require(is_finite(eps0) && abs(eps0) < Real(1), function, "eps0", eps0, "-1 < eps0 < 1",
+            "the full-slip stick point must lie inside the contact");
+}
+
+}  // namespace detail
+
+/// Slip gradient (dg/dx)/(A f p0) at pad-centred xi: eqn (15) in closed form (eqn (16) at full
+/// slip); 0 in the stick zone, infinite (log singularity) at the contact edges xi = +-1.
+/// Signed like the slip: for Q > 0 negative in the leading zone, positive in the trailing one.
+template <class Real>
+Real slip_gradient(const stick_zone<Real>& s, Real xi) {
+    detail::check_xi("fretting::slip_gradient", xi);
+    const auto fr = detail::make_slip_frame(s);
+    const detail::zone_value<Real> r = detail::positive_slip(fr, s.sign * xi);
+    // g(xi) = sign g+(sign xi): dg/dxi = g+'(sign xi).
+    return r.gradient_pi / fretting::pi<Real>();
+}
+
+/// Slip g/(A f p0 a) at pad-centred xi (|xi| <= 1): zero in the stick zone, with the direction
+/// of Q in both slip zones. Eqn (15) integrated in closed form from the stick-zone ends; at full
+/// slip eqn (17).
+template <class Real>
+Real slip(const stick_zone<Real>& s, Real xi) {
+    detail::check_xi("fretting::slip", xi);
+    const auto fr = detail::make_slip_frame(s);
+    const detail::zone_value<Real> r = detail::positive_slip(fr, s.sign * xi);
+    return s.sign * r.slip_pi / fretting::pi<Real>();
+}
+
+/// Edge slips g(-1), g(+1) in units of A f p0 a (signed like Q). They depend on |tau| and
+/// gamma = pi lambda only:
+///   pi g+(-1) = (1 + t) ln((1 + t)/(1 + th)) + (1 - t) ln((1 - t)/(1 - th)),
+///   pi g+(+1) = (1 + t) ln((1 + t)/(1 - th)) + (1 - t) ln((1 - t)/(1 + th)), th = tanh(gamma/2).
+/// At full slip eqns (18a), (18b).
+template <class Real>
+edge_slips<Real> edge_slip(const stick_zone<Real>& s) {
+    const auto fr = detail::make_slip_frame(s);
+    const Real pi = fretting::pi<Real>();
+    const Real lead = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, fr.th,
+                                           fr.one_plus_th, fr.one_minus_th) /
+                      pi;
+    const Real trail = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
+                                            fr.one_minus_th, fr.one_plus_th) /
+                       pi;
+    if (s.sign < Real(0)) return {-trail, -lead};  // mirror image
+    return {lead, trail};
+}
+
+/// Eqn (19): tip-to-tip full-slip amplitude delta/(A f p0 a) = (2/pi) ln(4/(1 - eps0^2)),
+/// eps0 = tanh(gamma/2): = (4/pi)(ln 2 + ln cosh(gamma/2)).
+template <class Real>
+Real full_slip_amplitude(Real beta_over_f, Real bulk_term = Real(0)) {
+    const Real lambda =
+        detail::check_lambda("fretting::full_slip_amplitude", beta_over_f, bulk_term);
+    using std::log;
+    const Real two(2), four(4);
+    const Real pi = fretting::pi<Real>();
+    return four / pi * (log(two) + detail::log_cosh(pi * lambda / two));
+}
+
+/// Eqn (20): Delta = (g(-1) + g(+1))/delta with delta of eqn (19) at the same beta/f (and bulk
+/// term); >= 0 (for Q < 0 both are taken with the sign of Q). 1 at full slip, 0 at complete stick.
+///   Delta = [2 ln cosh(gamma/2) + (1 + t) ln(1 + t) + (1 - t) ln(1 - t)] / [2 ln(2 cosh(gamma/2))]
+template <class Real>
+Real slip_ratio(const stick_zone<Real>& s) {
+    const auto fr = detail::make_slip_frame(s);
+    const Real two(2);
+    const Real num = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, fr.th,
+                                          fr.one_plus_th, fr.one_minus_th) +
+                     detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
+                                          fr.one_minus_th, fr.one_plus_th);
+    using std::log;
+    const Real den =
+        two * two * (log(two) + detail::log_cosh(fretting::pi<Real>() * s.lambda / two));
+    using std::min;
+    if (fr.one_minus_t == Real(0)) return Real(1);
+    return min(num / den, Real(1));  // < 1 for |tau| < 1; min() only absorbs rounding
+}
+
+/// Eqn (17) in pad-centred form: g0/(A f p0 a) at full slip with the stick point at
+/// xi = -eps0:  pi g0 = (1 + xi) ln((1 + xi)/(1 - eps0)) + (1 - xi) ln((1 - xi)/(1 + eps0)).
+template <class Real>
+Real full_slip_slip(Real eps0, Real xi) {
+    constexpr const char* fn = "fretting::full_slip_slip";
+    detail::check_eps0(fn, eps0);
+    detail::check_xi(fn, xi);
+    const Real one(1);
+    return detail::edge_entropy(xi, one + xi, one - xi, -eps0, one - eps0, one + eps0) /
+           fretting::pi<Real>();
+}
+
+/// Eqns (18a), (18b): leading g0(-1) = (2/pi) ln(2/(1 + eps0)), trailing g0(+1) =
+/// (2/pi) ln(2/(1 - eps0)), in units of A f p0 a.
+template <class Real>
+edge_slips<Real> full_slip_edge_slip(Real eps0) {
+    detail::check_eps0("fretting::full_slip_edge_slip", eps0);
+    using std::log;
+    using std::log1p;
+    const Real two(2);
+    const Real pi = fretting::pi<Real>();
+    return {two / pi * (log(two) - log1p(eps0)), two / pi * (log(two) - log1p(-eps0))};
+}
+
+}  // namespace fretting
+
+#endif

@@ -1,0 +1,295 @@
+// Slip closed forms, eqns (15)-(20): full slip (16)-(19), continuity of the partial-slip forms
+// as alpha -> 0, Table 1's last column, square-root start of the gradient at the stick-zone
+// ends, direction of the slip, the text's 2 um example, refusals.
+#include "catch.hpp"
+
+#include <fretting/materials.hpp>
+#include <fretting/slip.hpp>
+#include <fretting/stick_zone.hpp>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace {
+const double pi_d = fretting::pi<double>();
+
+double rel(double a, double b) {
+    const double s = std::fabs(b);
+    return s > 0 ? std::fabs(a - b) / s : std::fabs(a);
+}
+
+// Eqn (17) as printed, paper coordinates (x from the stick point, a = 1), pi g0/(A f p0 a).
+double eqn17(double e, double x) {
+    const double l = (1 - e + x) == 0 ? 0.0 : (1 - e + x) * std::log(1 + x / (1 - e));
+    const double r = (1 + e - x) == 0 ? 0.0 : (1 + e - x) * std::log(1 - x / (1 + e));
+    return l + r;
+}
+
+template <class F>
+void check_refusal(F&& call, const std::string& parameter) {
+    try {
+        call();
+        FAIL("no input_error for " << parameter);
+    } catch (const fretting::input_error& e) {
+        INFO(e.what());
+        CHECK(e.parameter() == parameter);
+    }
+}
+}  // namespace
+
+TEST_CASE("Full slip: eqns (16)-(19) at alpha = 0", "[slip][full_slip]") {
+    for (double lam : {-0.6, -0.22, -0.05, 0.0, 0.1, 0.3, 0.9}) {
+        const auto s = fretting::solve_stick_zone(1.0, lam);
+        REQUIRE(s.alpha == 0.0);
+        const double e = fretting::full_slip_eccentricity(lam);
+        INFO("beta/f = " << lam);
+        // (18a), (18b)
+        const auto ed = fretting::edge_slip(s);
+        CHECK(rel(ed.leading, 2 / pi_d * std::log(2 / (1 + e))) < 4e-15);
+        CHECK(rel(ed.trailing, 2 / pi_d * std::log(2 / (1 - e))) < 4e-15);
+        const auto fe = fretting::full_slip_edge_slip(e);
+        CHECK(rel(fe.leading, ed.leading) < 4e-15);
+        CHECK(rel(fe.trailing, ed.trailing) < 4e-15);
+        // (19)
+        const double delta = fretting::full_slip_amplitude(lam);
+        CHECK(rel(delta, 2 / pi_d * std::log(4 / (1 - e * e))) < 4e-15);
+        CHECK(rel(ed.leading + ed.trailing, delta) < 4e-15);
+        CHECK(std::fabs(fretting::slip_ratio(s) - 1) < 4e-16);
+        // (17) along the contact; the stick point x = 0 is xi = -e
+        for (int i = 0; i <= 40; ++i) {
+            const double xi = -1 + i / 20.0;
+            const double ref = eqn17(e, xi + e) / pi_d;
+            INFO("xi = " << xi);
+            CHECK(std::fabs(fretting::slip(s, xi) - ref) < 1e-15 + 1e-14 * std::fabs(ref));
+            CHECK(std::fabs(fretting::full_slip_slip(e, xi) - ref) <
+                  1e-15 + 1e-14 * std::fabs(ref));
+            if (std::fabs(xi) < 1) {
+                // (16): pi dg0/dx = ln((1+e)/(1-e)) + ln((1-e+x)/(1+e-x))
+                const double x = xi + e;
+                const double g16 =
+                    (std::log((1 + e) / (1 - e)) + std::log((1 - e + x) / (1 + e - x))) / pi_d;
+                CHECK(std::fabs(fretting::slip_gradient(s, xi) - g16) < 1e-14);
+            }
+        }
+        CHECK(fretting::slip(s, -e) == 0.0);
+        // Q < 0: mirror image with the slip negated
+        const auto sn = fretting::solve_stick_zone(-1.0, lam);
+        const auto en = fretting::edge_slip(sn);
+        CHECK(en.leading == -ed.trailing);
+        CHECK(en.trailing == -ed.leading);
+        CHECK(fretting::slip(sn, 0.3) == -fretting::slip(s, -0.3));
+    }
+}
+
+TEST_CASE("Continuity as alpha -> 0 (1 - tau down to 1e-14)", "[slip][continuity]") {
+    for (double lam : {-0.22, 0.0, 0.35}) {
+        const auto s0 = fretting::solve_stick_zone(1.0, lam);
+        const auto e0 = fretting::edge_slip(s0);
+        for (double d : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14}) {
+            const auto s = fretting::solve_stick_zone(1.0 - d, lam);
+            // The exact difference is O(d ln(1/d)) (alpha^2 ~ 2d).
+            const double bound = 4 * d * (1 + std::log(1 / d)) + 4e-16;
+            INFO("beta/f = " << lam << ", 1 - tau = " << d);
+            const auto e = fretting::edge_slip(s);
+            CHECK(std::fabs(e.leading - e0.leading) < bound);
+            CHECK(std::fabs(e.trailing - e0.trailing) < bound);
+            CHECK(e.leading <= e0.leading);  // the slip grows monotonically to full slip
+            CHECK(e.trailing <= e0.trailing);
+            CHECK(std::fabs(fretting::slip_ratio(s) - 1) < bound);
+            for (int i = 0; i <= 20; ++i) {
+                const double xi = -1 + i / 10.0;
+                INFO("xi = " << xi);
+                CHECK(std::fabs(fretting::slip(s, xi) - fretting::slip(s0, xi)) <
+                      bound + 2 * std::sqrt(2 * d));  // + the stick zone of size alpha
+            }
+        }
+        // The last step is already at rounding level.
+        const auto s = fretting::solve_stick_zone(1.0 - 1e-14, lam);
+        CHECK(std::fabs(fretting::edge_slip(s).trailing - e0.trailing) < 3e-13);
+        CHECK(std::fabs(fretting::slip(s, 0.7) - fretting::slip(s0, 0.7)) < 3e-13);
+        CHECK(std::fabs(fretting::slip(s, -0.9) - fretting::slip(s0, -0.9)) < 3e-13);
+    }
+}
+
+TEST_CASE("Table 1, last column: 2 f Delta (edge-slip sum over that of the f = 0.5 row)",
+          "[slip][paper]") {
+    // Table 1: beta = -0.11, Q = P/2, tau = 1/(2f). The last column ("2fΔ") is the edge-slip
+    // sum g(-a+e) + g(a+e) at the row's f divided by the same sum at f = 0.5 (the full-slip
+    // row) at the same P, Q, p0, beta: in units A f p0 a the sums are S(f), so the column is
+    // f S(f) / (0.5 S(0.5)) = 2 f Delta~ with Delta~ = S(f)/S(0.5). Eqn (20)'s Delta (delta at
+    // the row's own f) is a different number, printed beside it (mpmath, 30 digits).
+    struct row {
+        double f, printed, exact, delta20;
+    };
+    const row rows[] = {
+        {0.5, 1.000, 1.0, 1.0},
+        {5.0 / 9.0, 0.801, 0.8014916463744722, 0.7320088428640440},
+        {0.625, 0.673, 0.6748017668725877, 0.5552201920369989},
+        {5.0 / 7.0, 0.567, 0.5690207565223165, 0.4146314071139737},
+        {5.0 / 6.0, 0.474, 0.4746722236162893, 0.2996377892414400},
+        {1.0, 0.387, 0.3875612350490592, 0.2057427389065120},
+    };
+    const double beta = -0.11;
+    auto sum = [&](double f) {
+        const auto s = fretting::solve_stick_zone(0.5 / f, beta / f);
+        const auto e = fretting::edge_slip(s);
+        return e.leading + e.trailing;
+    };
+    const double s0 = sum(0.5);
+    for (const row& r : rows) {
+        const auto s = fretting::solve_stick_zone(0.5 / r.f, beta / r.f);
+        const double column = r.f * sum(r.f) / (0.5 * s0);
+        const double delta = fretting::slip_ratio(s);
+        INFO("f = " << r.f << ": last column " << column << " (printed " << r.printed
+                    << "), eqn (20) Delta = " << delta);
+        CHECK(std::fabs(column - r.printed) < 0.0025);
+        CHECK(std::fabs(column - r.exact) < 1e-14);
+        CHECK(std::fabs(delta - r.delta20) < 1e-14);
+        // Delta of eqn (20) is the column divided by 2f times delta(f = 0.5)/delta(f)
+        const double d05 = fretting::full_slip_amplitude(beta / 0.5);
+        const double df = fretting::full_slip_amplitude(beta / r.f);
+        CHECK(std::fabs(delta - column / (2 * r.f) * d05 / df) < 1e-14);
+    }
+}
+
+TEST_CASE("The slip gradient starts like a square root at the stick-zone ends",
+          "[slip][gradient]") {
+    for (double tau : {0.3, 0.7, 0.95, 0.999}) {
+        for (double lam : {-0.2, 0.0, 0.15}) {
+            if (tau < fretting::validity_limit(lam)) continue;
+            const auto s = fretting::solve_stick_zone(tau, lam);
+            INFO("tau = " << tau << ", beta/f = " << lam);
+            const double hi = s.upper(), lo = s.lower();
+            double prev_r = 0, prev_l = 0;
+            for (int k = 4; k <= 12; k += 2) {
+                const double d = std::pow(10.0, -k) * s.alpha;
+                const double cr = fretting::slip_gradient(s, hi + d) / std::sqrt(d);
+                const double cl = fretting::slip_gradient(s, lo - d) / std::sqrt(d);
+                CHECK(cr > 0);
+                CHECK(cl < 0);
+                if (k > 6) {  // past the O(d) correction near a close contact edge
+                    CHECK(rel(cr, prev_r) < 1e-2);
+                    CHECK(rel(cl, prev_l) < 1e-2);
+                }
+                prev_r = cr;
+                prev_l = cl;
+                // and the slip like a power 3/2: g / d^(3/2) -> (2/3) g' / sqrt(d)
+                const double gr = fretting::slip(s, hi + d) / (d * std::sqrt(d));
+                CHECK(rel(gr, 2.0 / 3.0 * cr) < 2e-2);
+            }
+            // (lower()/upper() are the ends up to the rounding of -alpha -+ eps: sqrt(1e-16))
+            CHECK(std::fabs(fretting::slip_gradient(s, hi)) < 1e-7);
+            CHECK(std::fabs(fretting::slip_gradient(s, lo)) < 1e-7);
+            CHECK(fretting::slip(s, 0.5 * (hi + lo)) == 0.0);
+        }
+    }
+}
+
+TEST_CASE("The slip has the direction of Q in both slip zones", "[slip][sign]") {
+    int checked = 0;
+    for (double tau : {0.02, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.9999, 1 - 1e-10, 1.0}) {
+        for (double lam : {-1.0, -0.3, -0.11, 0.0, 0.05, 0.2, 0.6}) {
+            for (double sg : {1.0, -1.0}) {
+                if (tau < fretting::validity_limit(lam)) continue;
+                const auto s = fretting::solve_stick_zone(sg * tau, lam);
+                for (int i = 0; i <= 400; ++i) {
+                    const double xi = -1 + i / 200.0;
+                    const double g = fretting::slip(s, xi);
+                    const double dg = fretting::slip_gradient(s, xi);
+                    INFO("tau = " << sg * tau << ", beta/f = " << lam << ", xi = " << xi);
+                    const bool stick = xi >= s.lower() && xi <= s.upper();
+                    if (stick) {
+                        CHECK(g == 0.0);
+                        CHECK(dg == 0.0);
+                    } else {
+                        CHECK(sg * g > 0);
+                        // moving away from the stick zone the slip grows
+                        CHECK((xi < s.lower() ? -dg : dg) * sg > 0);
+                        ++checked;
+                    }
+                }
+                const auto e = fretting::edge_slip(s);
+                CHECK(sg * e.leading >= 0);
+                CHECK(sg * e.trailing >= 0);
+                CHECK(fretting::slip_ratio(s) >= 0);
+                CHECK(fretting::slip_ratio(s) <= 1);
+            }
+        }
+    }
+    CHECK(checked > 10000);
+}
+
+TEST_CASE("Edge slips: slip() at the edges, stick zone at an edge, complete stick",
+          "[slip][edges]") {
+    for (double tau : {0.05, 0.4, 0.8, 0.999999}) {
+        for (double lam : {-0.3, 0.0, 0.2}) {
+            if (tau < fretting::validity_limit(lam)) continue;
+            const auto s = fretting::solve_stick_zone(tau, lam);
+            const auto e = fretting::edge_slip(s);
+            CHECK(rel(fretting::slip(s, -1.0), e.leading) < 1e-13);
+            CHECK(rel(fretting::slip(s, 1.0), e.trailing) < 1e-13);
+            CHECK(std::isinf(fretting::slip_gradient(s, 1.0)));
+            CHECK(std::isinf(fretting::slip_gradient(s, -1.0)));
+        }
+    }
+    // At the validity limit the stick zone touches the leading edge (beta/f > 0): g(-1) = 0,
+    // reached quadratically in tau - tanh(gamma/2).
+    const double lam = 0.2, th = fretting::validity_limit(lam);
+    const auto sl = fretting::solve_stick_zone(th, lam);
+    CHECK(std::fabs(fretting::edge_slip(sl).leading) < 1e-16);
+    const double d = 1e-3;
+    const auto sd = fretting::solve_stick_zone(th + d, lam);
+    // pi g(-1) = (t - th)^2/(1 - th^2) (1 + O(t - th))
+    CHECK(rel(fretting::edge_slip(sd).leading * pi_d, d * d / (1 - th * th)) < 2e-3);
+    // Complete stick: tau = 0, beta = 0
+    const auto s0 = fretting::solve_stick_zone(0.0, 0.0);
+    CHECK(fretting::edge_slip(s0).leading == 0.0);
+    CHECK(fretting::slip_ratio(s0) == 0.0);
+    // Near complete stick: pi (g(-1) + g(1)) = 2 [(1+t) ln(1+t) + (1-t) ln(1-t)] ~ 2 t^2
+    const auto st = fretting::solve_stick_zone(1e-6, 0.0);
+    CHECK(rel(fretting::edge_slip(st).leading * pi_d, 1e-12) < 1e-11);
+}
+
+TEST_CASE("The text's example: 2a = 1.27 mm, f p0 = 125 MPa, steel on aluminium", "[slip][paper]") {
+    // Steel pad E = 210 GPa, nu = 0.3; aluminium specimen E = 70 GPa, nu = 0.33; plane strain:
+    // A = 3.4127e-11 1/Pa, beta = -0.1167. delta = A f p0 a (2/pi) ln(4/(1 - eps0^2)) depends
+    // on f only through beta/f: 2.62 um at f = 0.5 (Table 1's full-slip row), 2.49 um at f = 0.75,
+    // 2.39 um for beta/f -> 0. The paper's "approximately 2 um" is 20-30 % low (docs/slip.md).
+    using M = fretting::material<double>;
+    const M steel{210e9, 0.3}, al{70e9, 0.33};
+    const auto st = fretting::plane_state::plane_strain;
+    const double A = fretting::compliance_A(steel, al, st);
+    const double beta = fretting::dundurs_beta(steel, al, st);
+    CHECK(A == Approx(3.41266666666e-11).epsilon(1e-9));
+    CHECK(beta == Approx(-0.1167359696).epsilon(1e-8));
+    const double fp0 = 125e6, a = 0.635e-3;
+    const double d05 = A * fp0 * a * fretting::full_slip_amplitude(beta / 0.5);
+    const double dinf = A * fp0 * a * fretting::full_slip_amplitude(0.0);
+    CHECK(d05 == Approx(2.6175e-6).epsilon(1e-4));
+    CHECK(dinf == Approx(2.3906e-6).epsilon(1e-4));
+    CHECK(dinf > 1.5e-6);  // "approximately 2 um": same order, 20-30 % above the printed figure
+    CHECK(d05 < 3.0e-6);
+}
+
+TEST_CASE("Float and long double instantiate", "[slip][types]") {
+    const auto sf = fretting::solve_stick_zone(0.7f, -0.15f);
+    const auto sl = fretting::solve_stick_zone(0.7L, -0.15L);
+    const auto sd = fretting::solve_stick_zone(0.7, -0.15);
+    CHECK(rel(double(fretting::slip(sf, 0.9f)), fretting::slip(sd, 0.9)) < 1e-5);
+    CHECK(rel(double(fretting::slip(sl, 0.9L)), fretting::slip(sd, 0.9)) < 1e-14);
+    CHECK(rel(double(fretting::slip_ratio(sf)), fretting::slip_ratio(sd)) < 1e-5);
+    CHECK(rel(double(fretting::edge_slip(sl).leading), fretting::edge_slip(sd).leading) < 1e-14);
+}
+
+TEST_CASE("Refusals", "[slip][errors]") {
+    const auto s = fretting::solve_stick_zone(0.7, -0.15);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    check_refusal([&] { (void)fretting::slip(s, 1.5); }, "xi");
+    check_refusal([&] { (void)fretting::slip(s, nan); }, "xi");
+    check_refusal([&] { (void)fretting::slip_gradient(s, -1.0001); }, "xi");
+    check_refusal([&] { (void)fretting::full_slip_slip(1.0, 0.0); }, "eps0");
+    check_refusal([&] { (void)fretting::full_slip_slip(0.2, nan); }, "xi");
+    check_refusal([&] { (void)fretting::full_slip_edge_slip(-1.0); }, "eps0");
+    check_refusal([&] { (void)fretting::full_slip_amplitude(nan); }, "beta_over_f");
+}
