@@ -31,7 +31,13 @@ double eqn9_at(double alpha, double eps, double t) {
 struct grid_point {
     double tau, lambda;
 };
-std::vector<grid_point> grid() {
+// The validity boundary: tau = tanh(pi |lambda| / 2) (1 + rel).
+grid_point near_boundary(double lambda, double rel) {
+    return {fretting::validity_limit(lambda) * (1 + rel), lambda};
+}
+// with_1e9: add the points 1e-9 (relative) from the validity boundary, where the gap
+// 1 - |eps| - alpha ~ 1e-19 is below the resolution of a double near 1.
+std::vector<grid_point> grid(bool with_1e9 = false) {
     std::vector<grid_point> g;
     const double taus[] = {1.0, 1 - 1e-12, 1 - 1e-9, 1 - 1e-6, 0.99, 0.9,
                            0.7, 0.5,       0.3,      0.1,      1e-3, 1e-6};
@@ -39,10 +45,11 @@ std::vector<grid_point> grid() {
     for (double t : taus)
         for (double l : lams)
             if (t >= fretting::validity_limit(l)) g.push_back({t, l});
-    // near the validity boundary (the stick zone close to an edge); 1e-9 is in the separate
-    // test case below
-    for (double l : {-0.6, -0.154, 0.05, 0.3})
-        for (double rel : {1e-6, 1e-3}) g.push_back({fretting::validity_limit(l) * (1 + rel), l});
+    // near the validity boundary (the stick zone close to an edge)
+    for (double l : {-0.6, -0.154, 0.05, 0.3}) {
+        for (double rel : {1e-6, 1e-3}) g.push_back(near_boundary(l, rel));
+        if (with_1e9) g.push_back(near_boundary(l, 1e-9));
+    }
     // negative Q
     g.push_back({-0.7, -0.154});
     g.push_back({-0.2, 0.1});
@@ -52,7 +59,10 @@ std::vector<grid_point> grid() {
 
 TEST_CASE("closed-form stick zone agrees with the route (10a)+(12) to 1e-10", "[gsl][route]") {
     double max_a = 0, max_e = 0, max_est = 0;
-    for (const grid_point& p : grid()) {
+    // The route works in (alpha, d), d = 1 - |eps| - alpha the near-side gap, never through
+    // 1 - eps: at 1e-9 from the boundary d ~ 1e-19, and eqns (10a), (12) depend on it like
+    // sqrt(d); formed from a double eps it would move alpha by ~5e-10 (docs/stick_zone.md).
+    for (const grid_point& p : grid(true)) {
         const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
         const fg::route_stick_zone r = fg::solve_stick_zone_route(p.tau, p.lambda);
         INFO("tau = " << p.tau << " lambda = " << p.lambda << " alpha = " << s.alpha << " route "
@@ -71,26 +81,26 @@ TEST_CASE("closed-form stick zone agrees with the route (10a)+(12) to 1e-10", "[
                                                   << " eps, largest GSL estimate " << max_est);
 }
 
-TEST_CASE("route within 1e-9 (relative) of the validity boundary: resolution limit",
-          "[gsl][route]") {
-    // At |tau| = L (1 + 1e-9) the gap between the stick zone and the contact edge is
-    // 1 - |eps| - alpha = alpha phi^2 / 2 with phi = atanh|tau| - atanh L ~ 1e-9: about 1e-19,
-    // below the resolution of a double near 1 (1.1e-16). The route works in (alpha, eps), and
-    // eqn (12) depends on the gap like sqrt(gap) (the log end singularity of eqn 8), so the
-    // rounding of the gap alone moves alpha by ~sqrt(1e-16)/100: measured 5e-10. The route
-    // cannot reach 1e-10 here in double, whatever its quadrature tolerance; the closed form
-    // works from tau and holds 1e-14 relative there (tests/mp). (Fix: parametrise the route by
-    // the gap; not done.)
+TEST_CASE("route near the validity boundary: the gap keeps its relative accuracy", "[gsl][route]") {
+    // The near-side gap d = 1 - |eps| - alpha in closed form: 1 - |eps| = alpha cosh(phi), phi =
+    // atanh|tau| - pi |lambda| / 2, so d = 2 alpha sinh^2(phi/2). Both carry the rounding of tau
+    // and lambda in phi (absolute ~1e-16): compare sqrt(d), which eqns (10a), (12) depend on.
     double worst = 0;
     for (double l : {-0.6, -0.154, 0.05, 0.3}) {
-        const double tau = fretting::validity_limit(l) * (1 + 1e-9);
-        const auto s = fretting::solve_stick_zone(tau, l);
-        const fg::route_stick_zone r = fg::solve_stick_zone_route(tau, l);
-        worst = std::max({worst, std::abs(r.alpha - s.alpha), std::abs(r.eps - s.eps)});
-        CHECK(std::abs(r.alpha - s.alpha) <= 1e-8);
-        CHECK(std::abs(r.eps - s.eps) <= 1e-8);
+        for (double rel : {1e-9, 1e-6, 1e-3}) {
+            const grid_point p = near_boundary(l, rel);
+            const auto s = fretting::solve_stick_zone(p.tau, p.lambda);
+            const fg::route_stick_zone r = fg::solve_stick_zone_route(p.tau, p.lambda);
+            const double phi = std::atanh(p.tau) - pi_d * std::abs(l) / 2;
+            const double d = 2 * s.alpha * std::sinh(phi / 2) * std::sinh(phi / 2);
+            INFO("lambda = " << l << " rel = " << rel << " gap " << d << " route " << r.gap);
+            CHECK(r.gap >= 0);
+            CHECK(std::abs(std::sqrt(r.gap) - std::sqrt(d)) <= 1e-14);
+            CHECK(std::abs((1 - std::abs(r.eps) - r.alpha) - r.gap) <= 4 * eps_d);
+            worst = std::max(worst, std::abs(std::sqrt(r.gap) - std::sqrt(d)));
+        }
     }
-    WARN("route at 1e-9 from the validity boundary: max error " << worst);
+    WARN("route near the validity boundary: max |d sqrt(gap)| = " << worst);
 }
 
 TEST_CASE("eqn (9) agrees with eqn (8) by QAWC to 1e-10", "[gsl][route][shear]") {

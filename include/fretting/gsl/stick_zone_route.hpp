@@ -13,12 +13,20 @@
 //       - tangential_force_nested: eqn (12) literally, an outer QAG over t of
 //         sqrt(1 - t^2) I(alpha, eps, t), I by QAWC (below).
 //   * (alpha, eps) from the pair (10a) + (12) by root finding: a 1-D Brent on alpha for
-//     (alpha/(2 pi)) J(alpha, eps(alpha)) = 1 - |tau| (the "1 -" form keeps the relative
-//     accuracy of alpha as |tau| -> 1), with eps(alpha) from eqn (10a) by an inner Brent
-//     (ln(x+/x-) is increasing in eps on |eps| <= 1 - alpha). The bracket is [0, alpha_max],
-//     alpha_max where the stick zone touches the contact edge (also found by Brent). A 1-D
-//     Brent rather than a 2x2 hybrids: it never leaves the domain |eps| <= 1 - alpha where the
-//     square roots of x-+ are real.
+//     (alpha/(2 pi)) J(alpha, d(alpha)) = 1 - |tau| (the "1 -" form keeps the relative
+//     accuracy of alpha as |tau| -> 1), with the near-side gap d = 1 - |eps| - alpha between
+//     the stick zone and the contact edge it drifts to from eqn (10a) by an inner Brent on
+//     u = sqrt(d) (ln(x_far/x_near) is decreasing in u on 0 <= d <= 1 - alpha). The bracket is
+//     [0, alpha_max], alpha_max where the stick zone touches the contact edge (d = 0, also
+//     found by Brent). A 1-D Brent rather than a 2x2 hybrids: it never leaves the domain
+//     d >= 0 where the square roots of x-+ are real.
+//     Gap parametrisation: everything is computed from (alpha, d) and the far gap
+//     D = 2 (1 - alpha) - d, never from 1 - eps: (1 -+ eps)^2 - alpha^2 = g (g + 2 alpha),
+//     x = alpha + g + sqrt(g (g + 2 alpha)), 1 -+ eps -+ alpha cos th = g + 2 alpha sin^2 or
+//     cos^2 (th/2). Near the validity boundary d is far below the resolution of a double near
+//     1 (d ~ 1e-19 at 1e-9 relative from it) while eqns (10a) and (12) depend on it like
+//     sqrt(d): in (alpha, eps) that rounding alone costs ~5e-10 in alpha; in (alpha, d) the
+//     route keeps its accuracy up to the boundary (docs/stick_zone.md, "Accuracy").
 //   * q/(f p0) in the stick zone from eqn (8) by QAWC of its principal-value integrals
 //     (the log term and the beta/f term, which vanishes analytically) after s = -cos(theta),
 //     t = -cos(theta0), which removes the 1/sqrt(1 - s^2) end singularities:
@@ -59,6 +67,7 @@ struct route_stick_zone {
     integration_result force;  ///< the last J of eqn (12): value = 1 - |tau| reached
     int iterations;            ///< Brent iterations on alpha
     std::size_t evaluations;   ///< integrand evaluations of all quadratures
+    double gap = 0;            ///< near-side gap 1 - |eps| - alpha, with relative accuracy
 };
 
 namespace detail {
@@ -79,12 +88,12 @@ integration_result accept_roundoff(Call&& call) {
 inline double log_ratio(double alpha, double eps, double s) {
     return std::log(((1 - eps) + alpha * s) / ((1 + eps) - alpha * s));
 }
-/// L(-cos theta) without cancellation at the ends (where the stick zone may touch an edge):
-/// 1 - eps - alpha cos(th) = (1 - eps - alpha) + 2 alpha sin^2(th/2),
-/// 1 + eps + alpha cos(th) = (1 + eps - alpha) + 2 alpha cos^2(th/2).
-inline double log_ratio_theta(double alpha, double eps, double th) {
+/// L(-cos theta) from the gaps gm = 1 - eps - alpha, gp = 1 + eps - alpha (>= 0) between the
+/// stick zone and the edges xi = -1, +1, without cancellation at the ends:
+/// 1 - eps - alpha cos(th) = gm + 2 alpha sin^2(th/2),
+/// 1 + eps + alpha cos(th) = gp + 2 alpha cos^2(th/2).
+inline double log_ratio_theta_gaps(double alpha, double gm, double gp, double th) {
     const double sn = std::sin(0.5 * th), cs = std::cos(0.5 * th);
-    const double gm = std::fmax((1 - eps) - alpha, 0.0), gp = std::fmax((1 + eps) - alpha, 0.0);
     // On the validity boundary (gap 0) L is -inf or +inf at an end, an integrable log
     // singularity; Clenshaw-Curtis (QAWC) samples the ends, so the argument is kept >= the
     // smallest normal double there (its node weight makes that contribution negligible).
@@ -92,20 +101,31 @@ inline double log_ratio_theta(double alpha, double eps, double th) {
     return std::log(std::fmax(gm + 2 * alpha * sn * sn, tiny) /
                     std::fmax(gp + 2 * alpha * cs * cs, tiny));
 }
-/// L(-cos theta) - L(0), with relative accuracy for small alpha (log1p) and at the ends.
-inline double log_ratio_theta_centred(double alpha, double eps, double th) {
-    const double c = std::cos(th);
-    const double um = -alpha * c / (1 - eps), up = alpha * c / (1 + eps);
-    const double sn = std::sin(0.5 * th), cs = std::cos(0.5 * th);
+/// The same from (alpha, eps): the gaps formed as (1 -+ eps) - alpha (absolute accuracy).
+inline double log_ratio_theta(double alpha, double eps, double th) {
+    return log_ratio_theta_gaps(alpha, std::fmax((1 - eps) - alpha, 0.0),
+                                std::fmax((1 + eps) - alpha, 0.0), th);
+}
+/// L(-cos theta) - L(0) from the gaps, with relative accuracy for small alpha (log1p) and at
+/// the ends; 1 -+ eps = g + alpha. Takes c = cos(th), sn = sin(th/2), cs = cos(th/2), so that
+/// near th = pi they can be formed from pi - th (exact: sin(th/2) = cos((pi - th)/2), ...).
+inline double log_ratio_centred_gaps(double alpha, double gm, double gp, double c, double sn,
+                                     double cs) {
+    const double cm = gm + alpha, cp = gp + alpha;  // 1 - eps, 1 + eps
+    const double um = -alpha * c / cm, up = alpha * c / cp;
     const double lm =
-        std::abs(um) < 0.5
-            ? std::log1p(um)
-            : std::log((std::fmax((1 - eps) - alpha, 0.0) + 2 * alpha * sn * sn) / (1 - eps));
+        std::abs(um) < 0.5 ? std::log1p(um) : std::log((gm + 2 * alpha * sn * sn) / cm);
     const double lp =
-        std::abs(up) < 0.5
-            ? std::log1p(up)
-            : std::log((std::fmax((1 + eps) - alpha, 0.0) + 2 * alpha * cs * cs) / (1 + eps));
+        std::abs(up) < 0.5 ? std::log1p(up) : std::log((gp + 2 * alpha * cs * cs) / cp);
     return lm - lp;
+}
+inline double log_ratio_theta_centred_gaps(double alpha, double gm, double gp, double th) {
+    return log_ratio_centred_gaps(alpha, gm, gp, std::cos(th), std::sin(0.5 * th),
+                                  std::cos(0.5 * th));
+}
+/// x = (1 -+ eps) + sqrt((1 -+ eps)^2 - alpha^2) from its gap g = 1 -+ eps - alpha >= 0.
+inline double x_of_gap(double alpha, double g) {
+    return alpha + g + std::sqrt(g * (g + 2 * alpha));
 }
 /// Eqn (10a) residual ln(x+/x-) - gamma, real for |eps| <= 1 - alpha.
 inline double residual_10a(double alpha, double eps, double gamma) {
@@ -117,46 +137,104 @@ inline double residual_10a(double alpha, double eps, double gamma) {
     const double xp = (1 + eps) + root(1 + eps);
     return std::log(xp / xm) - gamma;
 }
+/// Eqn (10a) of the positive problem in the near-side gap, as a function of u = sqrt(d),
+/// d = 1 - |eps| - alpha: ln(x_far/x_near) - |gamma|, decreasing in u on [0, sqrt(1 - alpha)].
+/// x_near = alpha + d + u sqrt(d + 2 alpha) (linear in u at the edge, where d = 0), x_far
+/// from the far gap D = 2 (1 - alpha) - d.
+inline double residual_10a_near_gap(double alpha, double u, double abs_gamma) {
+    const double d = u * u;
+    const double far = 2 * (1 - alpha) - d;
+    const double x_near = alpha + d + u * std::sqrt(d + 2 * alpha);
+    return std::log(x_of_gap(alpha, std::fmax(far, 0.0)) / x_near) - abs_gamma;
+}
 }  // namespace detail
 
 /// J = int_{-1}^{1} s L(s) / sqrt(1 - s^2) ds = int_0^pi s L(s) d theta (s = -cos theta) by QAG,
-/// so that
+/// from alpha and the gaps gap_minus = 1 - eps - alpha, gap_plus = 1 + eps - alpha (>= 0;
+/// relative accuracy of a small gap is kept), so that
 /// 1 - q0/(f p0) = alpha J / (2 pi) (eqn 12 with the integrations swapped).
-inline integration_result stick_reduction_integral(double alpha, double eps,
-                                                   tolerances tol = {0, 1e-13, 2000}) {
+inline integration_result stick_reduction_integral_gaps(double alpha, double gap_minus,
+                                                        double gap_plus,
+                                                        tolerances tol = {0, 1e-13, 2000}) {
     // s = -cos(theta): the Chebyshev weight becomes d theta. Not QAWS: its Clenshaw-Curtis
     // rule samples the ends, where L is -inf on the validity boundary. Not QAGS: near the
     // validity boundary or complete stick L has a near-log singularity of width sqrt(gap) at an
     // end (gap = 1 - |eps| - alpha), and QAGS's Wynn extrapolation converges there to the
     // integral of the gap = 0 limit (measured: an error of 2 pi sqrt(2 gap), 6e-6 at
     // gap = 5e-13, with an estimate of 5e-13). QAG's plain adaptive bisection resolves it;
-    // the ends are split off so that the bisection starts near them.
+    // the ends are split off so that the bisection starts near them, and where the
+    // singularity is much narrower than that piece (its width in theta is sqrt(2 gap/alpha))
+    // a second split puts it in a piece of its own.
     const double pi = fretting::pi<double>();
+    const double gm = std::fmax(gap_minus, 0.0), gp = std::fmax(gap_plus, 0.0);
+    // int s d theta = 0: the constant L(0) is left out (J ~ alpha without cancellation)
     auto f = [=](double th) {
-        // int s d theta = 0: the constant L(0) is left out (J ~ alpha without cancellation)
-        return -std::cos(th) * detail::log_ratio_theta_centred(alpha, eps, th);
+        return -std::cos(th) * detail::log_ratio_theta_centred_gaps(alpha, gm, gp, th);
     };
-    const double gap = std::fmin((1 - std::abs(eps)) - alpha, 1.0);
-    const double w = std::fmin(0.25 * pi, 8 * std::sqrt(std::fmax(gap, 0.0)) + 1e-3);
+    // the pieces at the ends in the distance x from the end (th = x or th = pi - x): a
+    // singularity of width ~1e-16 at th = pi is then resolved in x (relative resolution)
+    auto f0 = [=](double x) {
+        const double c = std::cos(x);
+        return -c * detail::log_ratio_centred_gaps(alpha, gm, gp, c, std::sin(0.5 * x),
+                                                   std::cos(0.5 * x));
+    };
+    auto f1 = [=](double x) {
+        const double c = -std::cos(x);  // cos(pi - x)
+        return -c * detail::log_ratio_centred_gaps(alpha, gm, gp, c, std::cos(0.5 * x),
+                                                   std::sin(0.5 * x));
+    };
+    const double gap = std::fmin(std::fmin(gm, gp), 1.0);
+    const double w = std::fmin(0.25 * pi, 8 * std::sqrt(gap) + 1e-3);
+    const double w0 = alpha > 0 ? 16 * std::sqrt(2 * gap / alpha) : w;
+    const bool split = w0 > 0 && w0 < 0.01 * w;  // gap 0: a log singularity at the end
     integration_result r{0, 0, 0};
-    for (const auto& piece :
-         {std::make_pair(0.0, w), std::make_pair(w, pi - w), std::make_pair(pi - w, pi)}) {
-        integration_result p =
-            detail::accept_roundoff([&] { return qag(f, piece.first, piece.second, tol, 6); });
+    auto add = [&](integration_result p) {
         r.value += p.value;
         r.abserr += p.abserr;
         r.evaluations += p.evaluations;
+    };
+    auto piece = [&](const auto& g, double lo, double hi) {
+        add(detail::accept_roundoff([&] { return qag(g, lo, hi, tol, 6); }));
+    };
+    piece(f, w, pi - w);
+    for (int end = 0; end < 2; ++end) {
+        const auto run = [&](const auto& g) {
+            if (split) {
+                piece(g, 0.0, w0);
+                piece(g, w0, w);
+            } else {
+                piece(g, 0.0, w);
+            }
+        };
+        if (end == 0)
+            run(f0);
+        else
+            run(f1);
     }
     return r;
 }
 
-/// Eqn (12) by quadrature: q0/(f p0) = 1 - alpha J / (2 pi). value and abserr are those of
-/// q0/(f p0).
+/// J from (alpha, eps): the gaps formed as (1 -+ eps) - alpha.
+inline integration_result stick_reduction_integral(double alpha, double eps,
+                                                   tolerances tol = {0, 1e-13, 2000}) {
+    return stick_reduction_integral_gaps(alpha, (1 - eps) - alpha, (1 + eps) - alpha, tol);
+}
+
+/// Eqn (12) by quadrature from alpha and the gaps gap_minus = 1 - eps - alpha, gap_plus =
+/// 1 + eps - alpha: q0/(f p0) = 1 - alpha J / (2 pi). value and abserr are those of q0/(f p0).
+inline integration_result tangential_force_quadrature_gaps(double alpha, double gap_minus,
+                                                           double gap_plus,
+                                                           tolerances tol = {0, 1e-13, 2000}) {
+    const double k = alpha / (2 * fretting::pi<double>());
+    integration_result j = stick_reduction_integral_gaps(alpha, gap_minus, gap_plus, tol);
+    return {1 - k * j.value, k * j.abserr, j.evaluations};
+}
+
+/// Eqn (12) by quadrature: q0/(f p0) = 1 - alpha J / (2 pi), from (alpha, eps). value and
+/// abserr are those of q0/(f p0).
 inline integration_result tangential_force_quadrature(double alpha, double eps,
                                                       tolerances tol = {0, 1e-13, 2000}) {
-    const double k = alpha / (2 * fretting::pi<double>());
-    integration_result j = stick_reduction_integral(alpha, eps, tol);
-    return {1 - k * j.value, k * j.abserr, j.evaluations};
+    return tangential_force_quadrature_gaps(alpha, (1 - eps) - alpha, (1 + eps) - alpha, tol);
 }
 
 /// I(alpha, eps, t) of the paper (the PV integral of eqn 8, log term) times sqrt(1 - t^2),
@@ -225,18 +303,37 @@ inline integration_result tangential_force_nested(double alpha, double eps,
     return {1 - k * o.value, k * (o.abserr + pi * inner_err), o.evaluations + inner_evals};
 }
 
-/// eps from eqn (10a) at a given alpha by Brent (signed gamma = pi lambda, positive problem).
+/// The near-side gap d = 1 - |eps| - alpha (>= 0) between the stick zone and the contact
+/// edge it drifts to (xi = -1 for lambda > 0, +1 for lambda < 0) from eqn (10a) at a given
+/// alpha, by Brent on u = sqrt(d) in [0, sqrt(1 - alpha)] (positive problem, lambda signed).
+/// root, lower, upper are d and its final bracket. With relative accuracy of d as d -> 0 (near
+/// the validity boundary), where 1 - |eps| - alpha formed from a double eps cannot resolve it.
+/// lambda = 0: d = 1 - alpha (eps = 0) exactly.
+inline root_result near_gap_from_consistency(double alpha, double lambda,
+                                             const route_options& opt = {}) {
+    const double g = std::abs(fretting::pi<double>() * lambda);
+    const double room = 1 - alpha;  // d + |eps|
+    if (g == 0 || room == 0) return {room, room, room, 0, 0};
+    const double umax = std::sqrt(room);
+    // at alpha = 0 (full slip) x_near = 2 d: stay off d = 0, where ln(x_far/x_near) = inf
+    const double umin = alpha > 0 ? 0.0 : 1e-150;
+    auto r = [=](double u) { return detail::residual_10a_near_gap(alpha, u, g); };
+    // at alpha_max (the stick zone touches an edge) the root is an end, up to rounding
+    if (r(umin) <= 0) return {umin * umin, umin * umin, umin * umin, 0, 1};
+    if (r(umax) >= 0) return {room, room, room, 0, 2};
+    const root_result u = brent(r, umin, umax, opt.root_epsabs, opt.root_epsrel, opt.max_iter);
+    return {u.root * u.root, u.lower * u.lower, u.upper * u.upper, u.iterations, u.evaluations + 2};
+}
+
+/// eps from eqn (10a) at a given alpha (signed gamma = pi lambda, positive problem), through
+/// the near-side gap: eps = sign(lambda) (1 - alpha - d). root, lower, upper in eps.
 inline root_result eps_from_consistency(double alpha, double lambda,
                                         const route_options& opt = {}) {
-    const double gamma = fretting::pi<double>() * lambda;
-    // at alpha = 0 (full slip) ln(x+/x-) is infinite at |eps| = 1: stay inside
-    const double e = alpha > 0 ? 1 - alpha : std::nextafter(1.0, 0.0);
-    if (e == 0) return {0.0, 0.0, 0.0, 0, 0};
-    // at alpha_max (the stick zone touches an edge) the root is an end, up to rounding
-    if (detail::residual_10a(alpha, -e, gamma) >= 0) return {-e, -e, -e, 0, 1};
-    if (detail::residual_10a(alpha, e, gamma) <= 0) return {e, e, e, 0, 2};
-    return brent([=](double eps) { return detail::residual_10a(alpha, eps, gamma); }, -e, e,
-                 opt.root_epsabs, opt.root_epsrel, opt.max_iter);
+    const root_result d = near_gap_from_consistency(alpha, lambda, opt);
+    const double sg = lambda < 0 ? -1.0 : 1.0, room = 1 - alpha;
+    const double e = sg * (room - d.root), e_lo = sg * (room - d.lower),
+                 e_hi = sg * (room - d.upper);
+    return {e, std::fmin(e_lo, e_hi), std::fmax(e_lo, e_hi), d.iterations, d.evaluations};
 }
 
 /// The largest alpha for which eqn (10a) has a solution with |eps| <= 1 - alpha: there the
@@ -250,8 +347,9 @@ inline double alpha_max_route(double lambda, const route_options& opt = {}) {
 }
 
 /// (alpha, eps) from tau (signed) and lambda = beta/f + bulk_term by the paper's route:
-/// Brent on alpha for eqn (12) by QAG, eps(alpha) from eqn (10a) by Brent. Refuses the
-/// inputs solve_stick_zone refuses.
+/// Brent on alpha for eqn (12) by QAG, the near-side gap d(alpha) (so eps) from eqn (10a) by
+/// Brent, all in (alpha, d) (accurate up to the validity boundary). Refuses the inputs
+/// solve_stick_zone refuses.
 inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, double bulk_term = 0,
                                                const route_options& opt = {}) {
     constexpr const char* fn = "fretting::gsl::solve_stick_zone_route";
@@ -267,11 +365,22 @@ inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, d
                               "the stick zone would reach a contact edge: outside this model");
     std::size_t evals = 0;
     integration_result last{0, 0, 0};
-    auto eps_of = [&](double a) { return eps_from_consistency(a, lambda, opt).root; };
+    const double sg = lambda < 0 ? -1.0 : 1.0;  // side the stick zone drifts to
+    // the gaps (gm, gp) = (1 - eps - alpha, 1 + eps - alpha) of the positive problem at alpha,
+    // from the near-side gap d of eqn (10a): never through 1 - eps
+    struct gaps {
+        double d, gm, gp;
+    };
+    auto gaps_of = [&](double a) {
+        const double d = near_gap_from_consistency(a, lambda, opt).root;
+        const double far = 2 * (1 - a) - d;  // 1 + |eps| - alpha
+        return sg > 0 ? gaps{d, d, far} : gaps{d, far, d};
+    };
+    auto eps_of = [&](double a) { return sg * ((1 - a) - gaps_of(a).d); };
     // G(alpha) = alpha J / (2 pi) - (1 - |tau|): increasing from -(1 - |tau|) at alpha = 0
     auto G = [&](double a) {
-        const double e = eps_of(a);
-        integration_result j = stick_reduction_integral(a, e, opt.quad);
+        const gaps g = gaps_of(a);
+        integration_result j = stick_reduction_integral_gaps(a, g.gm, g.gp, opt.quad);
         evals += j.evaluations;
         last = j;
         return a * j.value / (2 * fretting::pi<double>()) - (1 - t);
@@ -284,9 +393,8 @@ inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, d
     } else if (t == 0) {
         alpha = lo = hi = 1;
     } else {
-        // Near the validity boundary G(alpha_max) = |tau| - validity_limit is tiny and the
-        // square-root edge of eqn (10a) makes it sensitive to the rounding of alpha_max: when
-        // it comes out <= 0 the root is alpha_max itself.
+        // Near the validity boundary G(alpha_max) = |tau| - validity_limit is tiny: when it
+        // comes out <= 0 (rounding of alpha_max) the root is alpha_max itself.
         if (G(amax) <= 0) {
             alpha = lo = hi = amax;
         } else {
@@ -298,7 +406,8 @@ inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, d
             iterations = r.iterations;
         }
     }
-    const double eps = eps_of(alpha);
+    const gaps g = gaps_of(alpha);
+    const double eps = sg * ((1 - alpha) - g.d);
     // error propagation: G's quadrature error over its slope; eps through d eps/d alpha.
     double alpha_err = hi - lo, eps_err = 1e-16;
     if (alpha > 0) {
@@ -307,7 +416,7 @@ inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, d
         const double a2 = alpha + h <= amax ? alpha + h : alpha;
         const double a1 = alpha - h;
         const double slope = (G(a2) - G(a1)) / (a2 - a1);
-        integration_result j = stick_reduction_integral(alpha, eps, opt.quad);
+        integration_result j = stick_reduction_integral_gaps(alpha, g.gm, g.gp, opt.quad);
         evals += j.evaluations;
         last = j;
         const double g_err = alpha * j.abserr / (2 * fretting::pi<double>());
@@ -315,7 +424,7 @@ inline route_stick_zone solve_stick_zone_route(double tau, double beta_over_f, d
         const double deda = (eps_of(a2) - eps_of(a1)) / (a2 - a1);
         eps_err += std::abs(deda) * alpha_err;
     }
-    return {alpha, sign * eps, alpha_err, eps_err, last, iterations, evals};
+    return {alpha, sign * eps, alpha_err, eps_err, last, iterations, evals, g.d};
 }
 
 }  // namespace gsl
