@@ -1,0 +1,42 @@
+# Speed-against-error report (issue 7, docs/performance.md): `cmake --workflow --preset bench`
+# configures build/bench (Release), builds speed_vs_error and runs the target `bench`, which
+# writes build/bench/results/speed_vs_error.{csv,md,svg,png}.
+# Needs GSL (the paper's numerical route) and Boost.Multiprecision (the 50-digit reference);
+# neither is a dependency of the library.
+if(NOT FRETTING_WITH_GSL)
+  message(WARNING "fretting: the benchmark needs FRETTING_WITH_GSL=ON; bench skipped")
+  return()
+endif()
+find_package(Boost 1.71 REQUIRED)
+
+add_executable(speed_vs_error speed_vs_error.cpp)
+target_link_libraries(speed_vs_error PRIVATE fretting::gsl Boost::headers)
+fretting_strict_warnings(speed_vs_error)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _fretting_bt)
+string(STRIP "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_fretting_bt}}" _fretting_flags)
+target_compile_definitions(speed_vs_error PRIVATE
+  "FRETTING_BENCH_FLAGS=\"${CMAKE_BUILD_TYPE}: ${_fretting_flags}\"")
+
+set(FRETTING_BENCH_RESULTS ${CMAKE_BINARY_DIR}/results)
+find_program(FRETTING_GNUPLOT gnuplot)
+set(_fretting_plot_commands "")
+if(FRETTING_GNUPLOT)
+  foreach(fmt svg png)
+    list(APPEND _fretting_plot_commands
+      COMMAND ${FRETTING_GNUPLOT} -e "csv='${FRETTING_BENCH_RESULTS}/speed_vs_error.csv'"
+              -e "out='${FRETTING_BENCH_RESULTS}/speed_vs_error.${fmt}'" -e "fmt='${fmt}'"
+              ${CMAKE_CURRENT_SOURCE_DIR}/plot.gp)
+  endforeach()
+else()
+  message(STATUS "fretting: gnuplot not found, the bench writes no plot")
+endif()
+
+add_custom_target(bench
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${FRETTING_BENCH_RESULTS}
+  COMMAND $<TARGET_FILE:speed_vs_error> ${FRETTING_BENCH_RESULTS}
+  ${_fretting_plot_commands}
+  DEPENDS speed_vs_error
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
+  USES_TERMINAL
+  VERBATIM
+  COMMENT "Speed against error: ${FRETTING_BENCH_RESULTS}")
