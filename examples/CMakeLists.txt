@@ -1,4 +1,4 @@
-# Examples, the paper reproduction and (later) the fretting-calc tool.
+# Examples, the paper reproduction and the fretting-calc tool.
 function(fretting_add_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN})
@@ -6,6 +6,15 @@ function(fretting_add_example name)
 endfunction()
 
 fretting_add_example(material_constants fretting::fretting)
+# The ten-line programs of the README and docs/stick_zone.md: built (so they keep compiling) and
+# run as tests.
+fretting_add_example(quickstart fretting::fretting)
+fretting_add_example(stick_zone_example fretting::fretting)
+if(FRETTING_BUILD_TESTS)
+  add_test(NAME examples/quickstart COMMAND quickstart)
+  add_test(NAME examples/stick_zone_example COMMAND stick_zone_example)
+  add_test(NAME examples/material_constants COMMAND material_constants)
+endif()
 
 # ---------------------------------------------------------------------------------------------
 # Paper reproduction (Faanes 1996): `cmake --workflow --preset paper`, or
@@ -29,7 +38,7 @@ foreach(program IN LISTS fretting_paper_programs)
   fretting_add_example(${program} fretting::fretting)
 endforeach()
 
-# Section 4 (Fig. 7) is written by another engineer: included once its files exist.
+# Section 4 (Fig. 7).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/paper_fig7.cpp)
   if(TARGET fretting::gsl)
     fretting_add_example(paper_fig7 fretting::fretting fretting::gsl)
