@@ -73,12 +73,16 @@ using batch_real_t = typename batch_identity<T>::type;
 
 /// Refuses a null array with n > 0 and any xi[i] outside [-1, 1] (NaN included). The index of
 /// the first bad point is looked up only to throw.
+/// Only whether the output pointer is null is passed: handing the pointer itself to a function
+/// taking `const T*` makes g++ -O3 warn (-Wmaybe-uninitialized) that the caller's uninitialised
+/// output array is read.
 template <class Real>
-void check_batch(const char* function, const Real* xi, const Real* out, std::size_t n) {
+void check_batch(const char* function, const char* out_name, const Real* xi, bool out_is_null,
+                 std::size_t n) {
     if (n == 0) return;
     if (xi == nullptr) throw input_error(function, "xi", "nullptr", "a pointer to n > 0 positions");
-    if (out == nullptr)
-        throw input_error(function, "out", "nullptr", "a pointer to room for n > 0 results");
+    if (out_is_null)
+        throw input_error(function, out_name, "nullptr", "a pointer to room for n > 0 results");
     using std::abs;
     bool ok = true;
     for (std::size_t i = 0; i < n; ++i) ok &= abs(xi[i]) <= Real(1);  // NaN: false
@@ -247,7 +251,7 @@ void shear_vectorised(const stick_zone<Real>& s, const Real* xi, Real* q, std::s
 template <class Real>
 void shear(const stick_zone<Real>& s, const detail::batch_real_t<Real>* xi,
            detail::batch_real_t<Real>* q, std::size_t n) {
-    detail::check_batch("fretting::shear", xi, q, n);
+    detail::check_batch("fretting::shear", "q", xi, q == nullptr, n);
     if (n == 0) return;
 #if defined(FRETTING_BATCH_VECTORS)
     if constexpr (std::is_same_v<Real, float> || std::is_same_v<Real, double>) {
@@ -267,7 +271,7 @@ void shear(const stick_zone<Real>& s, const detail::batch_real_t<Real>* xi,
 template <class Real>
 void slip(const stick_zone<Real>& s, const detail::batch_real_t<Real>* xi,
           detail::batch_real_t<Real>* g, std::size_t n) {
-    detail::check_batch("fretting::slip", xi, g, n);
+    detail::check_batch("fretting::slip", "g", xi, g == nullptr, n);
     if (n == 0) return;
     const auto frame = detail::make_slip_frame(s);
     const Real pi = fretting::pi<Real>();

@@ -533,11 +533,11 @@ TEST_CASE("bad input: batch shear and slip, null arrays", "[bad_input][batch]") 
     std::array<double, 4> xi{{-1.0, -0.5, 0.0, 1.0}}, out{};
     REFUSES(fretting::shear(zone, nullptr, out.data(), 4), "fretting::shear", "xi", "nullptr",
             "a pointer to n > 0 positions");
-    REFUSES(fretting::shear(zone, xi.data(), nullptr, 4), "fretting::shear", "out", "nullptr",
+    REFUSES(fretting::shear(zone, xi.data(), nullptr, 4), "fretting::shear", "q", "nullptr",
             "a pointer to room for n > 0 results");
     REFUSES(fretting::slip(zone, nullptr, out.data(), 4), "fretting::slip", "xi", "nullptr",
             "a pointer to n > 0 positions");
-    REFUSES(fretting::slip(zone, xi.data(), nullptr, 4), "fretting::slip", "out", "nullptr",
+    REFUSES(fretting::slip(zone, xi.data(), nullptr, 4), "fretting::slip", "g", "nullptr",
             "a pointer to room for n > 0 results");
     // n = 0 is an empty batch: accepted, nothing read or written (not a refusal)
     CHECK_NOTHROW(fretting::shear(zone, static_cast<const double*>(nullptr),

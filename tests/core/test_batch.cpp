@@ -183,3 +183,18 @@ TEST_CASE("batch evaluation refuses bad input and writes nothing", "[batch][erro
     CHECK_THROWS_AS(fretting::shear(fretting::solve_stick_zone(0.5f, 0.0f), badf, outf, 2),
                     fretting::input_error);
 }
+
+// Regression: a caller's uninitialised output array must not trigger g++ -O3
+// -Wmaybe-uninitialized inside the header (the tests build with -Werror).
+TEST_CASE("batch calls accept an uninitialised output array", "[batch]") {
+    const auto s = fretting::solve_stick_zone(0.5, 0.1);
+    const double xs[5] = {-1.0, -0.5, 0.0, 0.5, 1.0};
+    double qs[5];
+    double gs[5];
+    fretting::shear(s, xs, qs, 5);
+    fretting::slip(s, xs, gs, 5);
+    for (int i = 0; i < 5; ++i) {
+        CHECK(qs[i] == fretting::shear(s, xs[i]));
+        CHECK(gs[i] == fretting::slip(s, xs[i]));
+    }
+}
