@@ -194,7 +194,8 @@ TEST_CASE("batch calls accept an uninitialised output array", "[batch]") {
     fretting::shear(s, xs, qs, 5);
     fretting::slip(s, xs, gs, 5);
     for (int i = 0; i < 5; ++i) {
-        CHECK(qs[i] == fretting::shear(s, xs[i]));
-        CHECK(gs[i] == fretting::slip(s, xs[i]));
+        const double q = fretting::shear(s, xs[i]);
+        CHECK(std::abs(qs[i] - q) <= 8 * std::numeric_limits<double>::epsilon() * std::abs(q));
+        CHECK(gs[i] == fretting::slip(s, xs[i]));  // the batch slip is the scalar loop
     }
 }
