@@ -102,7 +102,8 @@ Real shear_similar(Real alpha, Real xi) {
 /// integral q dxi = 2 tau; the lambda term follows from eqn (1b) with dg/dx = 0:
 /// (1/pi) PV int xi'/sqrt(1-xi'^2)/(xi - xi') dxi' = -1, so it must be +lambda xi. Linear in
 /// tau (no mirror rule needed). Unbounded at the edges: it violates the friction law, which is
-/// why any tangential load opens slip zones (Section 3.1). Needs |tau| <= 1.
+/// why any tangential load opens slip zones (Section 3.1). Needs |tau| <= 1; refuses
+/// (input_error, parameter beta_over_f + bulk_term) a result too large for the type.
 template <class Real>
 Real shear_complete_stick(Real tau, Real beta_over_f, Real xi, Real bulk_term) {
     constexpr const char* fn = "fretting::shear_complete_stick";
@@ -115,8 +116,18 @@ Real shear_complete_stick(Real tau, Real beta_over_f, Real xi, Real bulk_term) {
     detail::require(detail::is_finite(xi) && abs(xi) < Real(1), fn, "xi", xi, "-1 < xi < 1",
                     "the complete-stick shear is unbounded at the contact edges");
     const Real lambda = beta_over_f + bulk_term;
-    return (Real(2) * tau / fretting::pi<Real>() + lambda * xi) /
-           sqrt((Real(1) - xi) * (Real(1) + xi));
+    // lambda xi with |xi| < 1 is finite unless the sum lambda itself overflows; then the two
+    // terms are taken apart (lambda = inf times xi = 0 would be NaN).
+    const Real lambda_xi =
+        detail::is_finite(lambda) ? lambda * xi : beta_over_f * xi + bulk_term * xi;
+    const Real q =
+        (Real(2) * tau / fretting::pi<Real>() + lambda_xi) / sqrt((Real(1) - xi) * (Real(1) + xi));
+    // |q| > the largest finite number: the shear is not representable in this precision
+    detail::require(detail::is_finite(q), fn, "beta_over_f + bulk_term", lambda,
+                    "|(2 tau/pi + lambda xi)/sqrt(1 - xi^2)| < infinity in this precision, "
+                    "lambda = beta/f + eps2/(f p0 A)",
+                    "the complete-stick shear overflows");
+    return q;
 }
 
 /// Eqn (5) without bulk strain.

@@ -72,6 +72,23 @@ Real atanh_difference(const Real& a, const Real& b, const Real& a_minus_b) {
     return atanh_minus_x(a_minus_b / one_minus_ab) + a_minus_b * a * b / one_minus_ab;
 }
 
+/// R(T) - R(T/tQ), R(x) = atanh(x) - x, for 0 <= T <= 1/2, T <= tQ < 1, given gap = tQ - T
+/// and 1 - tQ accurately: the term of the near edge in the half-angle form of the slip. With
+/// d = (T - T/tQ)/(1 - T^2/tQ) = -T (1 - tQ)/(tQ - T^2) in (-1, 0] (tQ - T^2 = gap + T(1 - T)),
+/// R(T) - R(T/tQ) = R(d) + d T^2/tQ; near the edge d -> -1, where
+/// atanh(d) = (1/2) ln((1 + T) gap / ((1 - T)(tQ + T))) keeps its accuracy.
+template <class Real>
+Real atanh_difference_edge(const Real& T, const Real& tQ, const Real& gap,
+                           const Real& one_minus_tQ) {
+    using std::abs;
+    using std::log;
+    const Real one(1), half = one / Real(2);
+    const Real d = -T * one_minus_tQ / (gap + T * (one - T));
+    const Real Rd =
+        abs(d) < half ? atanh_minus_x(d) : half * log((one + T) * gap / ((one - T) * (tQ + T))) - d;
+    return Rd + d * T * (T / tQ);
+}
+
 /// log(1 + x) - x for x > -1, without cancellation for small |x|:
 /// log1p(x) = 2 atanh(s), s = x/(2 + x), so log1p(x) - x = -x^2/(2 + x) + 2 (atanh(s) - s).
 template <class Real>
@@ -134,10 +151,18 @@ slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
     fr.t = abs(s.tau);
     fr.one_minus_t = s.one_minus_tau;
     fr.one_plus_t = one + fr.t;
-    const Real gamma = pi * s.lambda;
-    fr.th = tanh(gamma / two);
-    fr.one_minus_th = two / (one + exp(gamma));  // 1 - tanh(gamma/2), no cancellation
-    fr.one_plus_th = two / (one + exp(-gamma));
+    if (s.one_minus_eps0 > Real(0) && s.one_plus_eps0 > Real(0)) {
+        // solved by solve_stick_zone: tanh(gamma/2), 1 -+ tanh(gamma/2) computed there once
+        fr.th = s.eps0;
+        fr.one_minus_th = s.one_minus_eps0;
+        fr.one_plus_th = s.one_plus_eps0;
+    } else {
+        // a stick_zone filled in member by member without them: the same expressions
+        const Real gamma = pi * s.lambda;
+        fr.th = tanh(gamma / two);
+        fr.one_minus_th = two / (one + exp(gamma));  // 1 - tanh(gamma/2), no cancellation
+        fr.one_plus_th = two / (one + exp(-gamma));
+    }
     fr.alpha = s.alpha;
     fr.eps = s.eps_pos;
     // x-+ = (1 + t)(1 -+ th) and s-+ = t -+ th exactly (docs/slip.md): well conditioned also
@@ -186,20 +211,29 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
         // 1/tQ - tP = 2 alpha (x- + x+) / ((xP + alpha)(xQ - alpha)), xQ - alpha = 2 xQ sQ/(xQ +
         // alpha)
         const Real k = alpha * (xP + xQ) * (xQ + alpha) / ((xP + alpha) * xQ * sQ);
-        const Real rq = min(T / tQ, one);
         // 4 t R(T) - 2 n R(tP T) - 2 m R(T/tQ) regrouped with 2n + 2m = 4 as differences
         // R(a) - R(b), each formed from the exact a - b (1 - tP = 2 alpha/(xP + alpha)), so that
         // near full slip (tP, tQ -> 1) the O(1) terms do not cancel.
         const Real one_minus_tP = two * alpha / (xP + alpha);
         const Real one_minus_tQ = two * alpha / (xQ + alpha);
+        // gap = tQ - T from the exact distance m = cQ - v to the near edge:
+        // tQ^2 - T^2 = 2 alpha m / ((cQ + alpha)(v + alpha)). Formed as the difference of the
+        // rounded tQ and T it would be pure rounding next to the edge (m ~ DBL_EPSILON), where
+        // the terms below depend on it like ln(gap) (the log singularity at the edge).
+        const Real gap = two * alpha * m / ((cQ + alpha) * (v + alpha) * (tQ + T));
         Real g = two * T * vm * k + two * n * atanh_difference(T, tP * T, T * one_minus_tP) -
                  four * fr.one_minus_t * atanh_minus_x(T);
-        if (m > zero && rq < one) {
-            g += two * m * atanh_difference(T, rq, -T * one_minus_tQ / tQ);
+        if (m > zero && gap > zero) {
+            g += two * m * atanh_difference_edge(T, tQ, gap, one_minus_tQ);
         }
+        // pi dg/dv = 2 atanh(z), z = (T/tQ - tP T)/(1 - tP T^2/tQ) = T k / denom in [0, 1):
+        // near the edge z -> 1, and 1 - z = (1 - T/tQ)(1 + tP T)/(1 - tP T^2/tQ) with
+        // 1 - T/tQ = gap/tQ: 2 atanh(z) = ln((tQ + T)/gap) - 2 atanh(tP T).
+        if (!(m > zero) || !(gap > zero)) return {g, std::numeric_limits<Real>::infinity()};
         const Real denom = one - T * T * tP / tQ;
-        const Real grad = (m > zero && denom > zero) ? two * atanh(min(T * k / denom, one))
-                                                     : std::numeric_limits<Real>::infinity();
+        const Real z = T * k / denom;
+        const Real grad =
+            (denom > zero && z < half) ? two * atanh(z) : log((tQ + T) / gap) - two * atanh(tP * T);
         return {g, grad};
     }
     const Real S = sqrt(vm * (v + alpha));

@@ -54,6 +54,10 @@ struct stick_zone {
                 ///< and at tau = 0; 1 - eps0^2 at full slip. In the stick zone of the positive
                 ///< problem q/(f p0) = (2/pi) atan2(mu + |eps0| d_near, sqrt(d_lower d_upper)).
 
+    // ---- added for the slip closed forms (slip.hpp), computed once instead of per call ----
+    Real one_minus_eps0;  ///< 1 - eps0 = 2/(1 + exp(gamma)), without cancellation; > 0
+    Real one_plus_eps0;   ///< 1 + eps0 = 2/(1 + exp(-gamma)), without cancellation; > 0
+
     /// The regime: full slip at |tau| = 1, partial slip otherwise.
     fretting::regime kind() const {
         return one_minus_tau == Real(0) ? regime::full_slip : regime::partial_slip;
@@ -159,6 +163,9 @@ stick_zone<Real> solve_stick_zone(Real tau, Real beta_over_f, Real bulk_term = R
     s.eps0 = tanh(half_gamma);
     const Real denom = t + abs(sinh(half_gamma)) * sqrt(s.one_minus_tau * (one + t));
     s.mu = denom > Real(0) ? (t - limit) * (t + limit) / denom : Real(0);  // tau = 0: no load
+    const Real gamma = pi * lambda;
+    s.one_minus_eps0 = two / (one + exp(gamma));  // 1 - tanh(gamma/2), no cancellation
+    s.one_plus_eps0 = two / (one + exp(-gamma));
     return s;
 }
 
@@ -180,6 +187,31 @@ Real edge_product(const Real& c, const Real& alpha) {
     const Real v = (c - alpha) * (c + alpha);
     return v > Real(0) ? v : Real(0);
 }
+/// Error-free transformation (Knuth's TwoSum, any rounding to nearest): a + b = sum + err
+/// exactly, sum = fl(a + b).
+template <class Real>
+void two_sum(const Real& a, const Real& b, Real& sum, Real& err) {
+    sum = a + b;
+    const Real bb = sum - a;
+    err = (a - (sum - bb)) + (b - bb);
+}
+/// max(0, (1 + e)^2 - alpha^2) = (1 + e - alpha)(1 + e + alpha) for the given floating-point e
+/// (= -eps or +eps) and alpha, each factor formed without the rounding of 1 + e: 1 + e =
+/// c + c_err exactly (TwoSum), c -+ alpha = d + d_err exactly, and the three parts are summed
+/// with the small ones first. The gap 1 + e - alpha thus has a relative error of about one
+/// rounding even where it is far below DBL_EPSILON (a stick zone next to a contact edge);
+/// (1 + e) - alpha formed in floating point would carry an absolute error of DBL_EPSILON/2.
+template <class Real>
+Real edge_product_exact(const Real& e, const Real& alpha) {
+    Real c, c_err, d, d_err, w, w_err;
+    two_sum(Real(1), e, c, c_err);
+    two_sum(c, -alpha, d, d_err);
+    two_sum(c, alpha, w, w_err);
+    const Real gap = d + (d_err + c_err);
+    const Real sum = w + (w_err + c_err);
+    const Real v = gap * sum;
+    return v > Real(0) ? v : Real(0);
+}
 }  // namespace detail
 
 /// Residual of eqn (10a) for any (alpha, eps) of a contact loaded by Q >= 0:
@@ -195,9 +227,16 @@ Real consistency_residual(Real alpha, Real eps, Real beta_over_f, Real bulk_term
     using std::sqrt;
     const Real one(1);
     const Real pi = fretting::pi<Real>();
-    const Real xm = (one - eps) + sqrt(detail::edge_product(one - eps, alpha));
-    const Real xp = (one + eps) + sqrt(detail::edge_product(one + eps, alpha));
-    return log(xp / xm) - pi * (beta_over_f + bulk_term);
+    // gamma = pi lambda must be representable: otherwise the residual overflows (and with
+    // x-+ = 0, i.e. |eps| = 1, it would be inf - inf = NaN).
+    const Real lambda = beta_over_f + bulk_term;
+    const Real gamma = pi * lambda;
+    detail::require(detail::is_finite(gamma), fn, "beta_over_f + bulk_term", lambda,
+                    "|pi (beta/f + eps2/(f p0 A))| < infinity in this precision",
+                    "the right side gamma of eqn (10a) must be representable");
+    const Real xm = (one - eps) + sqrt(detail::edge_product_exact(-eps, alpha));
+    const Real xp = (one + eps) + sqrt(detail::edge_product_exact(eps, alpha));
+    return log(xp / xm) - gamma;
 }
 
 /// Residual of eqn (10a) for a tangential force of either sign: q_sign = +1 (Q >= 0) or -1

@@ -22,9 +22,10 @@ template <class Real>
 Real tangential_force_coefficient(Real alpha, Real eps) {
     detail::check_alpha_eps("fretting::tangential_force_coefficient", alpha, eps);
     using std::sqrt;
-    const Real one(1);
-    return (sqrt(detail::edge_product(one - eps, alpha)) +
-            sqrt(detail::edge_product(one + eps, alpha))) /
+    // (1 -+ eps)^2 - alpha^2 as the product of the exact gap and sum (TwoSum): accurate for the
+    // given alpha, eps also where the stick zone touches an edge (docs/stick_zone.md).
+    return (sqrt(detail::edge_product_exact(-eps, alpha)) +
+            sqrt(detail::edge_product_exact(eps, alpha))) /
            Real(2);
 }
 

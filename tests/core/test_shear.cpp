@@ -156,3 +156,19 @@ TEST_CASE("shear refusals", "[shear][errors]") {
     check_refusal([] { fretting::shear_complete_stick(1.5, 0.1, 0.0); }, "tau", "1.5");
     check_refusal([&] { fretting::shear_complete_stick(0.5, nan, 0.0); }, "beta_over_f", "nan");
 }
+
+// Regression (robustness gap 12): eqn (5) overflowed to +inf (and lambda = inf times xi = 0
+// was NaN) for |beta/f + bulk_term| near DBL_MAX.
+TEST_CASE("shear_complete_stick refuses a shear that overflows, computes a huge lambda at 0",
+          "[shear][complete_stick][regression]") {
+    check_refusal([] { fretting::shear_complete_stick(0.5, 1.7e308, 1 - 1e-7); },
+                  "beta_over_f + bulk_term", "1.7e+308");
+    check_refusal([] { fretting::shear_complete_stick(0.5, 1e308, -0.9, 1e308); },
+                  "beta_over_f + bulk_term", "inf");
+    // finite where the result is representable, also when the sum lambda overflows
+    CHECK(fretting::shear_complete_stick(0.5, 1e308, 0.0, 1e308) == 1 / pi_d);
+    CHECK(fretting::shear_complete_stick(0.5, 1e308, 0.5) ==
+          (1 / pi_d + 1e308 * 0.5) / std::sqrt(0.5 * 1.5));
+    CHECK(std::isfinite(fretting::shear_complete_stick(0.5, 1e308, 0.5, 1e307)));
+    CHECK(fretting::shear_complete_stick(-0.3f, 3e38f, 0.0f) == -0.6f / fretting::pi<float>());
+}

@@ -7,12 +7,14 @@
 #include <fretting/slip.hpp>
 #include <fretting/stick_zone.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
 namespace {
 const double pi_d = fretting::pi<double>();
+constexpr double eps_d = std::numeric_limits<double>::epsilon();
 
 double rel(double a, double b) {
     const double s = std::fabs(b);
@@ -292,4 +294,81 @@ TEST_CASE("Refusals", "[slip][errors]") {
     check_refusal([&] { (void)fretting::full_slip_slip(0.2, nan); }, "xi");
     check_refusal([&] { (void)fretting::full_slip_edge_slip(-1.0); }, "eps0");
     check_refusal([&] { (void)fretting::full_slip_amplitude(nan); }, "beta_over_f");
+}
+
+// Regression (robustness gaps 8, 9): one ulp inside a contact edge, the half-angle form of the
+// slip (stick zone near the edge, T <= 1/2) formed the near-edge term from tQ - T as the
+// difference of two rounded numbers: atanh(1) = inf, and slip = +inf with the wrong sign.
+// References: the same stick zones solved and evaluated in cpp_bin_float_50.
+TEST_CASE("slip and slip_gradient are finite up to one ulp from the contact edges",
+          "[slip][edge][regression]") {
+    const double one_ulp = std::nextafter(1.0, 0.0), two_ulp = std::nextafter(one_ulp, 0.0);
+    const auto n = fretting::solve_stick_zone(-0.61568284034474341, -0.22472691520451882);
+    CHECK(rel(fretting::slip(n, one_ulp), -0.30697651143453097) < 1e-14);
+    CHECK(rel(fretting::slip(n, two_ulp), -0.3069765114345297) < 1e-14);
+    CHECK(rel(fretting::slip_gradient(n, one_ulp), -11.923687816344104) < 1e-14);
+    CHECK(rel(fretting::slip_gradient(n, two_ulp), -11.703052216191454) < 1e-14);
+    CHECK(rel(fretting::slip_gradient(n, -one_ulp), 11.135129861644831) < 1e-14);
+    // near the validity boundary (stick zone 0.003 from the trailing edge)
+    const auto s = fretting::solve_stick_zone(0.8, -0.59999999999126885);
+    CHECK(rel(fretting::slip_gradient(s, one_ulp), 10.409478403725535) < 1e-13);
+    CHECK(rel(fretting::slip_gradient(s, two_ulp), 10.18884280357288) < 1e-13);
+    CHECK(rel(fretting::slip(s, one_ulp), 0.0030364248091534207) < 1e-13);
+    // exactly on the edge the gradient has its (documented) log singularity
+    CHECK(fretting::slip_gradient(n, 1.0) == -std::numeric_limits<double>::infinity());
+    CHECK(fretting::slip_gradient(s, 1.0) == std::numeric_limits<double>::infinity());
+}
+
+TEST_CASE("slip near the edges: finite, signed like Q, gradient growing like -ln(1 - |xi|)",
+          "[slip][edge][regression]") {
+    const double cases[][2] = {{-0.61568284034474341, -0.22472691520451882},
+                               {0.8, -0.59999999999126885},
+                               {0.3, 0.05},
+                               {-0.95, 0.3},
+                               {0.2, 0.0},
+                               {0.999, -1.0},
+                               {0.7365, -0.3}};
+    for (const auto& c : cases) {
+        const auto s = fretting::solve_stick_zone(c[0], c[1]);
+        const double sg = s.sign;
+        for (int side = -1; side <= 1; side += 2) {
+            const double edge = side;
+            const double g_edge = fretting::slip(s, edge);
+            double xi = edge, prev_grad = std::numeric_limits<double>::infinity();
+            for (int k = 0; k < 80; ++k) {
+                xi = std::nextafter(xi, 0.0);
+                INFO("tau = " << c[0] << ", beta/f = " << c[1] << ", k = " << k
+                              << ", side = " << side);
+                const double g = fretting::slip(s, xi), d = fretting::slip_gradient(s, xi);
+                REQUIRE(std::isfinite(g));
+                REQUIRE(std::isfinite(d));
+                CHECK(sg * g >= 0);
+                // g(edge) - g(xi) = int of the log-singular gradient ~ m (|dg/dxi| + 1/pi)
+                const double m = std::fabs(edge - xi);
+                CHECK(std::fabs(g - g_edge) <=
+                      m * (std::fabs(d) + 1) + 4 * eps_d * std::max(1.0, std::fabs(g_edge)));
+                // side * d = |dg/dxi| in the direction of Q, decreasing away from the edge
+                const double mag = side * sg * d;
+                CHECK(mag > 0);
+                CHECK(mag <= prev_grad * (1 + 1e-12));
+                prev_grad = mag;
+            }
+        }
+    }
+}
+
+TEST_CASE("slip uses the stored 1 -+ eps0; a member-by-member copy without them agrees",
+          "[slip][regression]") {
+    const auto s = fretting::solve_stick_zone(0.9, -0.198);
+    CHECK(s.one_minus_eps0 == 2 / (1 + std::exp(pi_d * s.lambda)));
+    CHECK(s.one_plus_eps0 == 2 / (1 + std::exp(-pi_d * s.lambda)));
+    fretting::stick_zone<> h = s;
+    h.one_minus_eps0 = 0;
+    h.one_plus_eps0 = 0;
+    for (double xi : {-1.0, -0.9, -0.5, 0.3, 0.8, 0.99, 1.0}) {
+        CHECK(fretting::slip(h, xi) == fretting::slip(s, xi));
+        CHECK(fretting::slip_gradient(h, xi) == fretting::slip_gradient(s, xi));
+    }
+    CHECK(fretting::edge_slip(h).leading == fretting::edge_slip(s).leading);
+    CHECK(fretting::slip_ratio(h) == fretting::slip_ratio(s));
 }

@@ -181,3 +181,37 @@ TEST_CASE("float and long double", "[stick_zone][types]") {
     CHECK(std::abs(l.alpha - 0.69374574874062012L) < 1e-17L);
     CHECK(std::abs(fretting::consistency_residual(f)) < 1e-5f);
 }
+
+// Regression (robustness gap 10): with |eps| = 1 the log term is -inf, and pi beta/f
+// overflowed to -inf: -inf + inf = NaN. gamma = pi lambda must be representable.
+TEST_CASE("consistency_residual refuses a lambda whose gamma = pi lambda overflows",
+          "[stick_zone][consistency][regression]") {
+    check_refusal(
+        [] { fretting::consistency_residual(1.2598673968951787e-321, -1.0, -1.2359e308); },
+        "beta_over_f + bulk_term", "-1.2359e+308");
+    check_refusal([] { fretting::consistency_residual(0.5, 0.1, 1e308, 1e308); },
+                  "beta_over_f + bulk_term", "inf");
+    check_refusal([] { fretting::consistency_residual(0.5, 0.1, 1e308, 0.0, -1.0); },
+                  "beta_over_f + bulk_term", "1e+308");
+    // the largest lambda with finite gamma is accepted, finite
+    CHECK(std::isfinite(fretting::consistency_residual(0.5, 0.1, 5e307)));
+    // the edge of the domain (x+ = 0) stays the documented -inf for a moderate lambda
+    CHECK(fretting::consistency_residual(1.2598673968951787e-321, -1.0, -1.0) ==
+          -std::numeric_limits<double>::infinity());
+}
+
+// The residual of a zone solved next to the validity boundary: the gaps (1 -+ eps) - alpha are
+// formed without the rounding of 1 -+ eps (TwoSum), so the residual is that of the given doubles.
+TEST_CASE("consistency_residual is accurate for a stick zone touching an edge",
+          "[stick_zone][consistency][regression]") {
+    // alpha + eps = 1 - 2^-53 exactly in the reals: 1 - eps - alpha = 2^-53 (rounded: 0)
+    const double eps = 0.25, alpha = std::nextafter(0.75, 0.0);
+    const long double gap = (1.0L - eps) - alpha;  // exact in the 64-bit long double
+    if (std::numeric_limits<long double>::digits >= 64) {
+        const long double xm = (1.0L - eps) + std::sqrt(gap * ((1.0L - eps) + alpha));
+        const long double xp =
+            (1.0L + eps) + std::sqrt(((1.0L + eps) - alpha) * ((1.0L + eps) + alpha));
+        const double ref = static_cast<double>(std::log(xp / xm)) - pi_d * 0.3;
+        CHECK(std::fabs(fretting::consistency_residual(alpha, eps, 0.3) - ref) <= 4 * eps_d);
+    }
+}

@@ -90,3 +90,27 @@ TEST_CASE("tangential force refusals", "[tangential_force][errors]") {
     check_refusal([] { fretting::stick_zone_similar(1.25); }, "tau", "1.25");
     check_refusal([&] { fretting::stick_zone_similar(nan); }, "tau", "nan");
 }
+
+// Regression (benchmark report): (1 -+ eps) - alpha was formed after rounding 1 -+ eps, an
+// absolute error of DBL_EPSILON/2 in a gap that can be far smaller; sqrt of it gave 2.2e-8
+// relative in eqn (12) near the validity boundary. Reference: the 64-bit long double, in
+// which 1 - eps - alpha is exact for these inputs.
+TEST_CASE("tangential_force_coefficient is accurate for the given alpha, eps at the boundary",
+          "[tangential_force][regression]") {
+    if (std::numeric_limits<long double>::digits < 64) return;
+    struct pair {
+        double alpha, eps;
+    };
+    const double a1 = std::nextafter(0.75, 0.0);
+    for (const pair p : {pair{0.7, 0.3}, pair{a1, 0.25}, pair{a1, -0.25}, pair{0.7, -0.3},
+                         pair{0.1, 0.9 - 1e-17}, pair{0.4, 0.6 - 2e-16}}) {
+        const long double a = p.alpha, e = p.eps;
+        const long double gm = (1.0L - e) - a, gp = (1.0L + e) - a;  // exact
+        const long double ref = (std::sqrt(std::fmax(gm, 0.0L) * ((1.0L - e) + a)) +
+                                 std::sqrt(std::fmax(gp, 0.0L) * ((1.0L + e) + a))) /
+                                2;
+        const double v = fretting::tangential_force_coefficient(p.alpha, p.eps);
+        INFO("alpha = " << p.alpha << ", eps = " << p.eps);
+        CHECK(std::fabs(static_cast<long double>(v) - ref) <= 2 * eps_d * ref);
+    }
+}

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace fg = fretting::gsl;
@@ -216,4 +218,63 @@ TEST_CASE("the route refuses what the closed form refuses", "[gsl][route][errors
     CHECK_THROWS_AS(fg::solve_stick_zone_route(0.0, 0.1), fretting::input_error);
     CHECK_THROWS_AS(fg::solve_stick_zone_route(0.1, -0.3), fretting::input_error);
     CHECK_THROWS_AS(fg::shear_route(0.5, 0.0, 0.0, 1.5), fretting::input_error);
+}
+
+// Regression (robustness gaps 13, 14): the route helpers validate alpha, eps and lambda like
+// the closed forms and name themselves (before: gsl_error for NaN, silent numbers outside).
+TEST_CASE("route helpers refuse alpha, eps, lambda outside the model with input_error",
+          "[route][bad_input][regression]") {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    auto names = [](auto&& call, const std::string& function, const std::string& parameter) {
+        try {
+            (void)call();
+            FAIL("no input_error from " << function << " for " << parameter);
+        } catch (const fretting::input_error& e) {
+            INFO(e.what());
+            CHECK(e.function() == function);
+            CHECK(e.parameter() == parameter);
+        }
+    };
+    const std::string sr = "fretting::gsl::stick_reduction_integral";
+    names([&] { return fg::stick_reduction_integral(nan, 0.0); }, sr, "alpha");
+    names([&] { return fg::stick_reduction_integral(2.0, 0.0); }, sr, "alpha");
+    names([&] { return fg::stick_reduction_integral(0.5, 0.9); }, sr, "eps");
+    names([&] { return fg::stick_reduction_integral(0.5, nan); }, sr, "eps");
+    names([&] { return fg::stick_reduction_integral_gaps(0.5, -0.1, 1.0); },
+          "fretting::gsl::stick_reduction_integral_gaps", "gap_minus");
+    names([&] { return fg::tangential_force_quadrature_gaps(0.5, 0.5, inf); },
+          "fretting::gsl::tangential_force_quadrature_gaps", "gap_plus");
+    names([&] { return fg::tangential_force_quadrature(-1.0, 0.0); },
+          "fretting::gsl::tangential_force_quadrature", "alpha");
+    names([&] { return fg::tangential_force_quadrature(0.5, 0.6); },
+          "fretting::gsl::tangential_force_quadrature", "eps");
+    names([&] { return fg::tangential_force_nested(1.5, 0.0); },
+          "fretting::gsl::tangential_force_nested", "alpha");
+    names([&] { return fg::stick_pv_integral(0.5, 0.0, nan, 0.3); },
+          "fretting::gsl::stick_pv_integral", "lambda");
+    names([&] { return fg::stick_pv_integral(0.5, 0.7, 0.0, 0.3); },
+          "fretting::gsl::stick_pv_integral", "eps");
+    names([&] { return fg::shear_route(nan, 0.0, 0.0, 0.3); }, "fretting::gsl::shear_route",
+          "alpha");
+    names([&] { return fg::shear_route(0.5, 0.0, inf, 0.3); }, "fretting::gsl::shear_route",
+          "lambda");
+    const std::string ec = "fretting::gsl::eps_from_consistency";
+    names([&] { return fg::eps_from_consistency(nan, 0.1); }, ec, "alpha");
+    names([&] { return fg::eps_from_consistency(2.0, 0.1); }, ec, "alpha");
+    names([&] { return fg::eps_from_consistency(-1.0, 0.1); }, ec, "alpha");
+    names([&] { return fg::eps_from_consistency(0.5, nan); }, ec, "lambda");
+    names([&] { return fg::near_gap_from_consistency(0.5, -inf); },
+          "fretting::gsl::near_gap_from_consistency", "lambda");
+    const std::string am = "fretting::gsl::alpha_max_route";
+    names([&] { return fg::alpha_max_route(nan); }, am, "lambda");
+    names([&] { return fg::alpha_max_route(inf); }, am, "lambda");
+    names([&] { return fg::alpha_max_route(1000.0); }, am, "lambda");
+    // valid inputs still work: the largest lambda with tanh(pi |lambda|/2) < 1
+    const double lmax = 11.5;
+    REQUIRE(std::tanh(fretting::pi<double>() * lmax / 2) < 1);
+    const double am_max = fg::alpha_max_route(lmax);
+    CHECK(am_max > 0);
+    CHECK(am_max < 1e-14);
+    CHECK(std::isfinite(fg::stick_reduction_integral(0.5, 0.5).value));  // touching an edge
 }

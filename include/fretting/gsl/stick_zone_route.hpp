@@ -71,6 +71,21 @@ struct route_stick_zone {
 };
 
 namespace detail {
+/// Argument checks of the route helpers (input_error naming the helper): alpha in [0, 1] and
+/// |eps| <= 1 - alpha as for the closed forms (fretting::detail::check_alpha_eps), lambda
+/// finite, gaps finite and >= 0 up to rounding.
+inline void check_lambda_finite(const char* function, double lambda) {
+    fretting::detail::require_finite(function, "lambda", lambda);
+}
+inline void check_alpha(const char* function, double alpha) {
+    fretting::detail::check_alpha_eps(function, alpha, 0.0);
+}
+inline void check_gap(const char* function, const char* parameter, double gap) {
+    const double slack = 8 * std::numeric_limits<double>::epsilon();
+    fretting::detail::require(std::isfinite(gap) && gap >= -slack && gap <= 2 + slack, function,
+                              parameter, gap, "0 <= gap <= 2 (up to rounding)",
+                              "the gap between the stick zone and a contact edge, in units of a");
+}
 /// Runs a quadrature; when GSL stops with GSL_EROUND (the tolerance is below what round-off
 /// allows, which QAWC/QAG detect at about 1e-14 of the integral's absolute value), the value
 /// and error estimate it reached are returned instead: the estimate stays honest.
@@ -165,6 +180,10 @@ inline integration_result stick_reduction_integral_gaps(double alpha, double gap
     // the ends are split off so that the bisection starts near them, and where the
     // singularity is much narrower than that piece (its width in theta is sqrt(2 gap/alpha))
     // a second split puts it in a piece of its own.
+    constexpr const char* fn = "fretting::gsl::stick_reduction_integral_gaps";
+    detail::check_alpha(fn, alpha);
+    detail::check_gap(fn, "gap_minus", gap_minus);
+    detail::check_gap(fn, "gap_plus", gap_plus);
     const double pi = fretting::pi<double>();
     const double gm = std::fmax(gap_minus, 0.0), gp = std::fmax(gap_plus, 0.0);
     // int s d theta = 0: the constant L(0) is left out (J ~ alpha without cancellation)
@@ -217,6 +236,7 @@ inline integration_result stick_reduction_integral_gaps(double alpha, double gap
 /// J from (alpha, eps): the gaps formed as (1 -+ eps) - alpha.
 inline integration_result stick_reduction_integral(double alpha, double eps,
                                                    tolerances tol = {0, 1e-13, 2000}) {
+    fretting::detail::check_alpha_eps("fretting::gsl::stick_reduction_integral", alpha, eps);
     return stick_reduction_integral_gaps(alpha, (1 - eps) - alpha, (1 + eps) - alpha, tol);
 }
 
@@ -225,6 +245,10 @@ inline integration_result stick_reduction_integral(double alpha, double eps,
 inline integration_result tangential_force_quadrature_gaps(double alpha, double gap_minus,
                                                            double gap_plus,
                                                            tolerances tol = {0, 1e-13, 2000}) {
+    constexpr const char* fn = "fretting::gsl::tangential_force_quadrature_gaps";
+    detail::check_alpha(fn, alpha);
+    detail::check_gap(fn, "gap_minus", gap_minus);
+    detail::check_gap(fn, "gap_plus", gap_plus);
     const double k = alpha / (2 * fretting::pi<double>());
     integration_result j = stick_reduction_integral_gaps(alpha, gap_minus, gap_plus, tol);
     return {1 - k * j.value, k * j.abserr, j.evaluations};
@@ -234,6 +258,7 @@ inline integration_result tangential_force_quadrature_gaps(double alpha, double 
 /// abserr are those of q0/(f p0).
 inline integration_result tangential_force_quadrature(double alpha, double eps,
                                                       tolerances tol = {0, 1e-13, 2000}) {
+    fretting::detail::check_alpha_eps("fretting::gsl::tangential_force_quadrature", alpha, eps);
     return tangential_force_quadrature_gaps(alpha, (1 - eps) - alpha, (1 + eps) - alpha, tol);
 }
 
@@ -242,8 +267,10 @@ inline integration_result tangential_force_quadrature(double alpha, double eps,
 /// in theta. Returns sqrt(1 - t^2) [I + pi lambda PV...]; 0 at |t| = 1.
 inline integration_result stick_pv_integral(double alpha, double eps, double lambda, double t,
                                             tolerances tol = {1e-15, 1e-13, 2000}) {
-    fretting::detail::require(std::isfinite(t) && std::abs(t) <= 1,
-                              "fretting::gsl::stick_pv_integral", "t", t, "-1 <= t <= 1");
+    constexpr const char* fn = "fretting::gsl::stick_pv_integral";
+    fretting::detail::check_alpha_eps(fn, alpha, eps);
+    detail::check_lambda_finite(fn, lambda);
+    fretting::detail::require(std::isfinite(t) && std::abs(t) <= 1, fn, "t", t, "-1 <= t <= 1");
     if (std::abs(t) == 1) return {0.0, 0.0, 0};
     // PV(alpha, eps, lambda; t) = PV(alpha, -eps, -lambda; -t) (s -> -s): evaluate with t <= 0
     // so that theta0 = acos(-t) is small near t = 1 and computed with relative accuracy (near
@@ -278,6 +305,9 @@ inline integration_result stick_pv_integral(double alpha, double eps, double lam
 /// q = 1 - q'/(f p0) = 1 - sqrt(1 - t^2) PV.. / pi^2.
 inline integration_result shear_route(double alpha, double eps, double lambda, double t,
                                       tolerances tol = {1e-15, 1e-13, 2000}) {
+    constexpr const char* fn = "fretting::gsl::shear_route";
+    fretting::detail::check_alpha_eps(fn, alpha, eps);
+    detail::check_lambda_finite(fn, lambda);
     const double pi = fretting::pi<double>();
     integration_result r = stick_pv_integral(alpha, eps, lambda, t, tol);
     return {1 - r.value / (pi * pi), r.abserr / (pi * pi), r.evaluations};
@@ -289,6 +319,7 @@ inline integration_result shear_route(double alpha, double eps, double lambda, d
 inline integration_result tangential_force_nested(double alpha, double eps,
                                                   tolerances outer = {1e-13, 1e-12, 500},
                                                   tolerances inner = {1e-15, 1e-13, 2000}) {
+    fretting::detail::check_alpha_eps("fretting::gsl::tangential_force_nested", alpha, eps);
     const double pi = fretting::pi<double>();
     double inner_err = 0;
     std::size_t inner_evals = 0;
@@ -311,6 +342,9 @@ inline integration_result tangential_force_nested(double alpha, double eps,
 /// lambda = 0: d = 1 - alpha (eps = 0) exactly.
 inline root_result near_gap_from_consistency(double alpha, double lambda,
                                              const route_options& opt = {}) {
+    constexpr const char* fn = "fretting::gsl::near_gap_from_consistency";
+    detail::check_alpha(fn, alpha);
+    detail::check_lambda_finite(fn, lambda);
     const double g = std::abs(fretting::pi<double>() * lambda);
     const double room = 1 - alpha;  // d + |eps|
     if (g == 0 || room == 0) return {room, room, room, 0, 0};
@@ -329,6 +363,9 @@ inline root_result near_gap_from_consistency(double alpha, double lambda,
 /// the near-side gap: eps = sign(lambda) (1 - alpha - d). root, lower, upper in eps.
 inline root_result eps_from_consistency(double alpha, double lambda,
                                         const route_options& opt = {}) {
+    constexpr const char* fn = "fretting::gsl::eps_from_consistency";
+    detail::check_alpha(fn, alpha);
+    detail::check_lambda_finite(fn, lambda);
     const root_result d = near_gap_from_consistency(alpha, lambda, opt);
     const double sg = lambda < 0 ? -1.0 : 1.0, room = 1 - alpha;
     const double e = sg * (room - d.root), e_lo = sg * (room - d.lower),
@@ -337,8 +374,16 @@ inline root_result eps_from_consistency(double alpha, double lambda,
 }
 
 /// The largest alpha for which eqn (10a) has a solution with |eps| <= 1 - alpha: there the
-/// stick zone touches a contact edge (1 for lambda = 0).
+/// stick zone touches a contact edge (1 for lambda = 0). Refuses (input_error) a non-finite
+/// lambda and tanh(pi |lambda| / 2) == 1.
 inline double alpha_max_route(double lambda, const route_options& opt = {}) {
+    constexpr const char* fn = "fretting::gsl::alpha_max_route";
+    detail::check_lambda_finite(fn, lambda);
+    // as solve_stick_zone: with tanh(pi |lambda| / 2) == 1 the stick point of full slip is on
+    // the edge and alpha_max (~ 4 exp(-pi |lambda|)) is below what the bracket resolves
+    fretting::detail::require(std::abs(std::tanh(fretting::pi<double>() * lambda / 2)) < 1, fn,
+                              "lambda", lambda, "tanh(pi |lambda| / 2) < 1 in this precision",
+                              "the full-slip stick point would lie on a contact edge");
     const double g = std::abs(fretting::pi<double>() * lambda);
     if (g == 0) return 1.0;
     // eps = 1 - alpha: x- = alpha, x+ = 2 - alpha + 2 sqrt(1 - alpha); ln(x+/alpha) = |gamma|
