@@ -112,6 +112,8 @@ fretting::stick_zone<To> convert(const fretting::stick_zone<From>& s) {
     r.one_minus_tau = To(s.one_minus_tau);
     r.eps0 = To(s.eps0);
     r.mu = To(s.mu);
+    r.one_minus_eps0 = To(s.one_minus_eps0);
+    r.one_plus_eps0 = To(s.one_plus_eps0);
     return r;
 }
 

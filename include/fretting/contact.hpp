@@ -28,9 +28,41 @@
 #include <fretting/worn_profile.hpp>
 
 #include <cmath>
+#include <initializer_list>
 #include <string>
 
 namespace fretting {
+
+namespace detail {
+/// prod(num) / prod(den) of finite numbers, formed on separate mantissas and binary exponents
+/// (frexp/ldexp) so that no intermediate product overflows or underflows: only the final
+/// result can, and it is then the correctly scaled inf or (sub)normal/zero.
+template <class Real>
+Real scaled_product(std::initializer_list<Real> num, std::initializer_list<Real> den = {}) {
+    using std::frexp;
+    using std::ldexp;
+    Real m(1);
+    long e = 0;
+    int k = 0;
+    for (const Real& x : num) {
+        m *= frexp(x, &k);
+        e += k;
+        m = frexp(m, &k);
+        e += k;
+    }
+    for (const Real& x : den) {
+        m /= frexp(x, &k);
+        e -= k;
+        m = frexp(m, &k);
+        e += k;
+    }
+    if (m == Real(0)) return m;
+    const long lim = 1L << 30;  // far beyond every exponent range: inf or 0 either way
+    if (e > lim) e = lim;
+    if (e < -lim) e = -lim;
+    return ldexp(m, static_cast<int>(e));
+}
+}  // namespace detail
 
 /// A worn flat fretting contact (uniform pressure p0 = P/(2a), Faanes 1996) in SI units.
 ///
@@ -107,24 +139,23 @@ public:
         detail::require_finite("fretting::contact::shear", "x", x);
         using std::abs;
         if (abs(x) > a_) return Real(0);
-        return f_ * p0() * fretting::shear(stick_, x / a_);
+        return shear_unit_ * fretting::shear(stick_, x / a_);
     }
     /// Slip g (m, relative tangential displacement, signed like Q) at the pad-centred x,
     /// |x| <= a: 0 in the stick zone (eqn 15 integrated from the stick-zone ends).
     Real slip(Real x) const {
         const Real xi = checked_xi("fretting::contact::slip", x);
-        return slip_unit() * fretting::slip(stick_, xi);
+        return slip_unit_ * fretting::slip(stick_, xi);
     }
     /// Slips at the leading (x = -a) and trailing (x = +a) edges (m).
     edge_slips<Real> edge_slip() const {
         const edge_slips<Real> g = fretting::edge_slip(stick_);
-        const Real u = slip_unit();
-        return edge_slips<Real>{u * g.leading, u * g.trailing};
+        return edge_slips<Real>{slip_unit_ * g.leading, slip_unit_ * g.trailing};
     }
     /// Tip-to-tip slip amplitude delta of eqn (19) at this f (m): the edge-slip sum on the verge
     /// of full slip, (2/pi) A f p0 a ln(4/(1 - eps0^2)).
     Real full_slip_amplitude() const {
-        return slip_unit() * fretting::full_slip_amplitude(beta_ / f_, bulk_term_);
+        return slip_unit_ * fretting::full_slip_amplitude(beta_ / f_, bulk_term_);
     }
     /// Delta of eqn (20): edge-slip sum over delta at the same f (1 at full slip).
     Real slip_ratio() const { return fretting::slip_ratio(stick_); }
@@ -135,10 +166,10 @@ public:
     /// gap convention of eqn (1a), h(0) = 0 (docs/worn_profile.md). Independent of eps2.
     Real worn_profile(Real x) const {
         const Real xi = checked_xi("fretting::contact::worn_profile", x);
-        return worn_unit() * fretting::worn_profile(xi, worn_beta_f());
+        return worn_unit_ * fretting::worn_profile(xi, worn_beta_f());
     }
     /// Exact scar depth h_max - h_min (m): (2/pi) A p0 a ln(1 + exp(pi |beta f|)).
-    Real worn_scar_depth() const { return worn_unit() * fretting::worn_scar_depth(worn_beta_f()); }
+    Real worn_scar_depth() const { return worn_unit_ * fretting::worn_scar_depth(worn_beta_f()); }
     /// Pad-centred location of the extremum of the worn profile (m): a tanh(pi beta_f / 2).
     Real worn_profile_extremum() const {
         return a_ * fretting::worn_profile_extremum(worn_beta_f());
@@ -176,6 +207,8 @@ private:
     contact(Real A, Real beta, Real P, Real Q, Real a, Real f, Real bulk_strain)
         : A_(A), beta_(beta), P_(P), Q_(Q), a_(a), f_(f), eps2_(bulk_strain) {
         using std::abs;
+        using std::exp;
+        using std::log1p;
         using std::tanh;
         detail::require(detail::is_finite(P) && P > Real(0), fn_name, "P", P,
                         "0 < P < infinity (N/m)",
@@ -195,7 +228,26 @@ private:
             refuse("Q", Q, "-f P <= Q <= f P = " + detail::format_value(fP) + " (N/m)",
                    "the pad slides: |Q| cannot exceed fP");
         const Real tau = Q / fP;
-        bulk_term_ = bulk_strain / (f * p * A);
+        // The units of the results, each formed as one scaled product: A f = 3e-328 would
+        // underflow on the way to A f p0 a = 1.5e-268, and f p0 may overflow although f P
+        // and p0 do not. A unit that is not representable is refused here.
+        const Real half(0.5);
+        shear_unit_ = detail::scaled_product({f, P, half}, {a});
+        slip_unit_ = detail::scaled_product({A, f, P, half});
+        worn_unit_ = detail::scaled_product({A, P, half});
+        if (!detail::is_finite(shear_unit_))
+            refuse_combination("f, P, a", {f, P, a}, "0 < f P/(2a) < infinity in this precision",
+                               "the combination overflows the shear unit f p0 (Pa)");
+        if (!detail::is_finite(slip_unit_))
+            refuse_combination("A, f, P", {A, f, P}, "0 < A f P/2 < infinity in this precision",
+                               "the combination overflows the slip unit A f p0 a (m)");
+        if (!detail::is_finite(worn_unit_))
+            refuse_combination("A, P", {A, P}, "0 < A P/2 < infinity in this precision",
+                               "the combination overflows the worn-profile unit A p0 a (m)");
+        // eps2/(f p0 A) = 2 a eps2/(f P A); exactly 0 without a bulk strain
+        bulk_term_ = bulk_strain == Real(0)
+                         ? Real(0)
+                         : detail::scaled_product({bulk_strain, a, Real(2)}, {f, P, A});
         const Real lambda = beta / f + bulk_term_;
         const Real pi = fretting::pi<Real>();
         const Real limit = tanh(pi * abs(lambda) / Real(2));
@@ -216,6 +268,27 @@ private:
                        detail::format_value(fP * limit) + " (N/m)",
                    "the stick zone would reach a contact edge: outside this model");
         stick_ = solve_stick_zone(tau, beta / f, bulk_term_);
+        // The largest results: |g| <= delta (eqn 19) and |h| <= the scar depth; their products
+        // with the units must be finite too.
+        const Real delta = fretting::full_slip_amplitude(beta / f, bulk_term_);
+        if (!detail::is_finite(slip_unit_ * delta))
+            refuse_combination("A, f, P", {A, f, P},
+                               "A f P/2 delta/(A f p0 a) < infinity in this precision",
+                               "the combination overflows the slip amplitude delta of eqn (19)");
+        const Real bf = abs(worn_beta_f());
+        const Real depth = Real(2) * bf + Real(2) / pi * log1p(exp(-(pi * bf)));
+        if (!(detail::is_finite(depth) && detail::is_finite(worn_unit_ * depth)))
+            refuse_combination("A, P, beta, f", {A, P, beta, f},
+                               "A P/2 (scar depth)/(A p0 a) < infinity in this precision",
+                               "the combination overflows the worn scar depth");
+    }
+
+    [[noreturn]] static void refuse_combination(const char* parameters,
+                                                std::initializer_list<Real> values,
+                                                const char* allowed, const char* meaning) {
+        std::string text;
+        for (const Real& v : values) text += (text.empty() ? "" : ", ") + detail::format_value(v);
+        throw input_error(fn_name, parameters, text, allowed, meaning);
     }
 
     Real checked_xi(const char* function, const Real& x) const {
@@ -225,12 +298,13 @@ private:
         const Real xi = x / a_;  // |x| <= a gives |xi| <= 1 exactly (monotone rounding)
         return xi;
     }
-    Real slip_unit() const { return A_ * f_ * p0() * a_; }  // A f p0 a, m
-    Real worn_unit() const { return A_ * p0() * a_; }       // A p0 a, m
     Real worn_beta_f() const { return beta_ * f_ * stick_.sign; }
 
     Real A_, beta_, P_, Q_, a_, f_, eps2_;
     Real bulk_term_{};
+    Real shear_unit_{};  // f p0 = f P/(2a), Pa
+    Real slip_unit_{};   // A f p0 a = A f P/2, m
+    Real worn_unit_{};   // A p0 a = A P/2, m
     stick_zone<Real> stick_{};
 };
 

@@ -161,7 +161,7 @@ stress_intensity<Real> edge_crack_sif(const edge_crack_rule<N, Real>& rule, Real
         kI += rule.weight[k] * Real(st.xx);
         kII += rule.weight[k] * Real(st.xy);
     }
-    const Real root = sqrt(fretting::pi<Real>() * c);
+    const Real root = sqrt(fretting::pi<Real>()) * sqrt(c);  // pi c overflows for c > max/pi
     return {kI * root, kII * root};
 }
 
@@ -200,8 +200,26 @@ stress_intensity<Real> fretting_crack_sif(const edge_crack_rule<N, Real>& rule,
     detail::require(detail::is_finite(c) && c > Real(0), fn, "c", c, "0 < c < infinity",
                     "c is the crack depth in units of a");
     detail::require_finite(fn, "bulk_stress", bulk_stress);
-    return edge_crack_sif<N, Real>(
-        rule, c, [&](const Real& y) { return specimen_stress(s, f, Real(-1), y, bulk_stress); });
+    // The shallowest collocation depth c y_k must stay > 0 (the stress at the mouth xi = -1,
+    // y = 0 is singular): c >= about 2e-320 for N = 64 in double.
+    Real y_min = rule.y[0];
+    for (std::size_t k = 1; k < N; ++k)
+        if (rule.y[k] < y_min) y_min = rule.y[k];
+    detail::require(c * y_min > Real(0), fn, "c", c,
+                    "0 < c < infinity with c min_k y_k > 0 in this precision",
+                    "the shallowest collocation depth c y_k underflows to the surface");
+    stress_intensity<Real> k{};
+    try {
+        k = edge_crack_sif<N, Real>(rule, c, [&](const Real& y) {
+            return specimen_stress(s, f, Real(-1), y, bulk_stress);
+        });
+    } catch (const input_error& e) {  // only the overflow of f or bulk_stress can reach here
+        throw input_error(fn, e.parameter(), e.value(), e.allowed(), e.meaning());
+    }
+    if (!(detail::is_finite(k.K_I) && detail::is_finite(k.K_II)))
+        detail::throw_input_error(fn, "c", c, "|K|/(p0 sqrt(a)) < infinity in this precision",
+                                  "the combination of c, f and bulk_stress overflows K");
+    return k;
 }
 
 /// As above, building the N-point rule on each call.

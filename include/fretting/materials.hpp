@@ -9,6 +9,9 @@
 
 #include <fretting/error.hpp>
 
+#include <cmath>
+#include <string>
+
 namespace fretting {
 
 /// Plane state of both bodies.
@@ -30,7 +33,14 @@ struct material {
                         "0 < mu < infinity (Pa)");
         detail::require(detail::is_finite(nu) && nu > Real(-1) && nu <= Real(0.5),
                         "fretting::material::from_shear_modulus", "nu", nu, "-1 < nu <= 0.5");
-        return material{Real(2) * mu * (Real(1) + nu), nu};
+        const Real E = Real(2) * mu * (Real(1) + nu);
+        if (!detail::is_finite(E))
+            throw input_error("fretting::material::from_shear_modulus", "mu",
+                              detail::format_value(mu),
+                              "0 < 2 mu (1 + nu) < infinity in this precision (nu = " +
+                                  detail::format_value(nu) + ")",
+                              "the combination E = 2 mu (1 + nu) overflows");
+        return material{E, nu};
     }
 };
 
@@ -54,6 +64,42 @@ void check_material(const char* function, const char* which, const material<Real
     check_modulus(function, e.c_str(), m.E);
     check_nu(function, n.c_str(), m.nu, state);
 }
+/// (kappa + 1)/(4 mu) = (kappa + 1)(1 + nu)/(2 E) of one body, without forming mu (which
+/// overflows for a huge E with nu -> -1). May overflow for a denormal E (checked by the caller).
+template <class Real>
+Real compliance_part(const material<Real>& m, const Real& k) {
+    return (k + Real(1)) * (Real(1) + m.nu) / Real(2) / m.E;
+}
+
+/// mu1/mu2 = (E1/E2) (1 + nu2)/(1 + nu1), formed on the mantissas and exponents of E1, E2 so that
+/// E1/E2 cannot overflow or underflow on the way (only the final ratio can, correctly rounded).
+template <class Real>
+Real shear_modulus_ratio(const material<Real>& m1, const material<Real>& m2) {
+    using std::frexp;
+    using std::ldexp;
+    int e1 = 0, e2 = 0;
+    const Real f1 = frexp(m1.E, &e1), f2 = frexp(m2.E, &e2);
+    return ldexp((f1 / f2) * ((Real(1) + m2.nu) / (Real(1) + m1.nu)), e1 - e2);
+}
+
+/// Refuses a compliance A that overflows (a denormal modulus) or underflows to 0.
+template <class Real>
+void check_compliance(const char* function, const Real& c1, const Real& c2, const Real& A,
+                      const material<Real>& pad, const material<Real>& specimen) {
+    if (is_finite(A) && A > Real(0)) return;
+    const char* allowed =
+        "0 < (kappa1 + 1)/(4 mu1) + (kappa2 + 1)/(4 mu2) < infinity in this precision";
+    if (!is_finite(c1))
+        throw_input_error(function, "pad.E", pad.E, allowed,
+                          "the compliance A = (kappa + 1)/(4 mu) of the pad overflows");
+    if (!is_finite(c2))
+        throw_input_error(function, "specimen.E", specimen.E, allowed,
+                          "the compliance A = (kappa + 1)/(4 mu) of the specimen overflows");
+    throw input_error(function, "pad.E, specimen.E",
+                      format_value(pad.E) + ", " + format_value(specimen.E), allowed,
+                      A > Real(0) ? "the combination pad.E, specimen.E overflows A"
+                                  : "the combination pad.E, specimen.E underflows A to 0");
+}
 }  // namespace detail
 
 /// Kolosov's constant: 3 - 4 nu (plane strain) or (3 - nu)/(1 + nu) (plane stress).
@@ -70,7 +116,13 @@ Real shear_modulus(const material<Real>& m) {
     detail::check_modulus("fretting::shear_modulus", "E", m.E);
     detail::require(detail::is_finite(m.nu) && m.nu > Real(-1) && m.nu <= Real(0.5),
                     "fretting::shear_modulus", "nu", m.nu, "-1 < nu <= 0.5");
-    return m.E / (Real(2) * (Real(1) + m.nu));
+    const Real mu = m.E / (Real(2) * (Real(1) + m.nu));
+    if (!detail::is_finite(mu))
+        throw input_error("fretting::shear_modulus", "E", detail::format_value(m.E),
+                          "0 < E/(2 (1 + nu)) < infinity in this precision (nu = " +
+                              detail::format_value(m.nu) + ")",
+                          "the combination mu = E/(2 (1 + nu)) of E and nu overflows");
+    return mu;
 }
 
 /// Compliance A of eqn (2a), 1/Pa: (kappa1 + 1)/(4 mu1) + (kappa2 + 1)/(4 mu2).
@@ -78,9 +130,11 @@ template <class Real>
 Real compliance_A(const material<Real>& pad, const material<Real>& specimen, plane_state state) {
     detail::check_material("fretting::compliance_A", "pad", pad, state);
     detail::check_material("fretting::compliance_A", "specimen", specimen, state);
-    const Real mu1 = shear_modulus(pad), mu2 = shear_modulus(specimen);
     const Real k1 = kappa(pad.nu, state), k2 = kappa(specimen.nu, state);
-    return (k1 + Real(1)) / (Real(4) * mu1) + (k2 + Real(1)) / (Real(4) * mu2);
+    const Real c1 = detail::compliance_part(pad, k1), c2 = detail::compliance_part(specimen, k2);
+    const Real A = c1 + c2;
+    detail::check_compliance("fretting::compliance_A", c1, c2, A, pad, specimen);
+    return A;
 }
 
 /// Dundurs' beta of eqn (2b):
@@ -89,17 +143,27 @@ template <class Real>
 Real dundurs_beta(const material<Real>& pad, const material<Real>& specimen, plane_state state) {
     detail::check_material("fretting::dundurs_beta", "pad", pad, state);
     detail::check_material("fretting::dundurs_beta", "specimen", specimen, state);
-    const Real mu1 = shear_modulus(pad), mu2 = shear_modulus(specimen);
     const Real k1 = kappa(pad.nu, state), k2 = kappa(specimen.nu, state);
-    return (mu2 * (k1 - Real(1)) - mu1 * (k2 - Real(1))) /
-           (mu2 * (k1 + Real(1)) + mu1 * (k2 + Real(1)));
+    // Divided by the larger shear modulus, so that neither the moduli nor the products overflow:
+    // the ratio r <= 1 (an underflow to 0 is the rigid-body limit, right to rounding).
+    const Real r = detail::shear_modulus_ratio(pad, specimen);  // mu1/mu2
+    if (r <= Real(1))
+        return ((k1 - Real(1)) - r * (k2 - Real(1))) / ((k1 + Real(1)) + r * (k2 + Real(1)));
+    const Real s = detail::shear_modulus_ratio(specimen, pad);  // mu2/mu1 < 1
+    return (s * (k1 - Real(1)) - (k2 - Real(1))) / (s * (k1 + Real(1)) + (k2 + Real(1)));
 }
 
 /// Compliance A for a rigid pad (mu1 -> infinity): (kappa2 + 1)/(4 mu2).
 template <class Real>
 Real compliance_A_rigid_pad(const material<Real>& specimen, plane_state state) {
-    detail::check_material("fretting::compliance_A_rigid_pad", "specimen", specimen, state);
-    return (kappa(specimen.nu, state) + Real(1)) / (Real(4) * shear_modulus(specimen));
+    constexpr const char* fn = "fretting::compliance_A_rigid_pad";
+    detail::check_material(fn, "specimen", specimen, state);
+    const Real A = detail::compliance_part(specimen, kappa(specimen.nu, state));
+    if (!(detail::is_finite(A) && A > Real(0)))
+        detail::throw_input_error(fn, "specimen.E", specimen.E,
+                                  "0 < (kappa2 + 1)/(4 mu2) < infinity in this precision",
+                                  "the compliance A of the specimen overflows or underflows");
+    return A;
 }
 
 /// Dundurs' beta for a rigid pad (mu1 -> infinity): -(kappa2 - 1)/(kappa2 + 1).

@@ -125,12 +125,21 @@ Real worn_profile_extremum(Real beta_f) {
 }
 
 /// Value of the profile at its extremum: h(xi*)/(A p0 a) = -(2/pi) ln cosh(pi beta_f / 2) <= 0
-/// (with h(0) = 0). Exact for any finite beta_f, no overflow.
+/// (with h(0) = 0). Finite for any finite beta_f (|h(xi*)| <= |beta_f|), no overflow.
 template <class Real>
 Real worn_profile_minimum(Real beta_f) {
     detail::check_beta_f("fretting::worn_profile_minimum", beta_f);
+    using std::abs;
+    using std::exp;
+    using std::log;
+    using std::log1p;
     const Real pi = fretting::pi<Real>();
-    return -Real(2) / pi * detail::worn_log_cosh(pi * beta_f / Real(2));
+    const Real b = abs(beta_f);
+    if (b < Real(1))  // pi b/2 < pi/2: no overflow
+        return -Real(2) / pi * detail::worn_log_cosh(pi * b / Real(2));
+    // (2/pi) ln cosh(pi b/2) = b + (2/pi) [log1p(exp(-pi b)) - ln 2], without forming pi b/2
+    // (which overflows for b > max/(pi/2)); exp(-inf) = 0 is right if pi b overflows.
+    return -(b + Real(2) / pi * (log1p(exp(-(pi * b))) - log(Real(2))));
 }
 
 /// Edge values h(-1), h(+1) of the profile (units A p0 a, h(0) = 0): 2 ln2 / pi +- beta_f.
@@ -146,7 +155,8 @@ worn_edges<Real> worn_profile_edges(Real beta_f) {
 /// the extremum minus the extremum,
 ///   (2/pi) ln(1 + exp(pi |beta_f|)) = 2 |beta_f| + (2/pi) log1p(exp(-pi |beta_f|)),
 /// equal to 2 ln2 / pi at beta_f = 0. (The printed h(0) - h(a) = a (2 ln2 A p0/pi + beta f) is
-/// not this: docs/worn_profile.md, "Errata".)
+/// not this: docs/worn_profile.md, "Errata".) Refused (input_error) for |beta_f| > max/2,
+/// where the depth itself overflows.
 template <class Real>
 Real worn_scar_depth(Real beta_f) {
     detail::check_beta_f("fretting::worn_scar_depth", beta_f);
@@ -155,7 +165,13 @@ Real worn_scar_depth(Real beta_f) {
     using std::log1p;
     const Real pi = fretting::pi<Real>();
     const Real b = abs(beta_f);
-    return Real(2) * b + Real(2) / pi * log1p(exp(-pi * b));
+    // exp(-pi b) -> 0 without overflow (exp(-inf) = 0 if pi b overflows); only 2 b can overflow,
+    // and then the true depth (> 2 |beta_f|) is not representable either: refused.
+    const Real depth = Real(2) * b + Real(2) / pi * log1p(exp(-(pi * b)));
+    detail::require(detail::is_finite(depth), "fretting::worn_scar_depth", "beta_f", beta_f,
+                    "|beta_f| <= max/2 in this precision",
+                    "the scar depth 2 |beta_f| + (2/pi) log1p(exp(-pi |beta_f|)) overflows");
+    return depth;
 }
 
 }  // namespace fretting

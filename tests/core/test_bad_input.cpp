@@ -628,8 +628,8 @@ TEST_CASE("bad input: specimen_stress and surface_stress_xx, f and bulk_stress",
     for (const bad& b : nonfinite) {
         REFUSES(fretting::specimen_stress(zone, 0.6, 0.0, 0.5, b.value),
                 "fretting::specimen_stress", "bulk_stress", b.text, "(a finite number)");
-        REFUSES(fretting::surface_stress_xx(zone, 0.6, 0.0, b.value), "fretting::specimen_stress",
-                "bulk_stress", b.text, "(a finite number)");
+        REFUSES(fretting::surface_stress_xx(zone, 0.6, 0.0, b.value),
+                "fretting::surface_stress_xx", "bulk_stress", b.text, "(a finite number)");
         REFUSES(fretting::surface_stress_xx(zone, 0.6, b.value), "fretting::surface_stress_xx",
                 "xi", b.text, "a finite number");
     }
@@ -669,7 +669,7 @@ TEST_CASE("bad input: fretting_crack_sif, f, c, bulk_stress", "[bad_input][crack
 // refusal that names an inner function). They are [!mayfail] until the header owners fix them;
 // docs/robustness.md "Gaps" has the list. Remove the tag when a row passes.
 
-TEST_CASE("gap: materials overflow for extreme but finite moduli", "[bad_input][gap][!mayfail]") {
+TEST_CASE("gap: materials overflow for extreme but finite moduli", "[bad_input][gap]") {
     // A = (kappa + 1)/(4 mu) overflows to inf for a denormal modulus
     REFUSES_OR_FINITE(fretting::compliance_A(material<>{1e-310, 0.3}, alu, strain),
                       "fretting::compliance_A", is_finite);
@@ -688,7 +688,7 @@ TEST_CASE("gap: materials overflow for extreme but finite moduli", "[bad_input][
 }
 
 TEST_CASE("gap: specimen_stress is NaN far from the contact, inf at a denormal depth",
-          "[bad_input][gap][!mayfail]") {
+          "[bad_input][gap]") {
     // the far field tends to 0 (and to bulk_stress for sigma_xx)
     REFUSES_OR_FINITE(fretting::specimen_stress(zone, 0.6, 0.0, 1e308).xx,
                       "fretting::specimen_stress", is_finite);
@@ -706,7 +706,7 @@ TEST_CASE("gap: specimen_stress is NaN far from the contact, inf at a denormal d
                       "fretting::specimen_stress_uniform_shear", is_finite);
 }
 
-TEST_CASE("gap: fretting_crack_sif for extreme crack depths", "[bad_input][gap][!mayfail]") {
+TEST_CASE("gap: fretting_crack_sif for extreme crack depths", "[bad_input][gap]") {
     // NaN from the far-field stresses
     REFUSES_OR_FINITE(fretting::fretting_crack_sif<16>(zone, 0.6, 1e308).K_I,
                       "fretting::fretting_crack_sif", is_finite);
@@ -715,19 +715,23 @@ TEST_CASE("gap: fretting_crack_sif for extreme crack depths", "[bad_input][gap][
                       "fretting::fretting_crack_sif", is_finite);
 }
 
-TEST_CASE("gap: contact::shear is NaN when f p0 overflows", "[bad_input][gap][!mayfail]") {
+TEST_CASE("gap: contact::shear is NaN when f p0 overflows", "[bad_input][gap]") {
     // P = 1e299 N/m, a = 1 nm, f = 10: f P and P/(2a) are finite, f p0 = 5e308 is not;
     // Q = 0, beta = 0: q = f p0 * 0 = NaN at the centre (inf elsewhere)
-    const auto c = contact<>::from_constants(1e-11, 0.0, 1e299, 0.0, 1e-9, 10.0);
-    REFUSES_OR_FINITE(c.shear(0.0), "fretting::contact", is_finite);
+    // (the constructor refuses: built inside the check)
+    REFUSES_OR_FINITE(
+        contact<>::from_constants(1e-11, 0.0, 1e299, 0.0, 1e-9, 10.0).shear(0.0),
+        "fretting::contact", is_finite);
     // A f p0 a overflows: slip and worn profile are inf for A = 1e300 1/Pa
-    const auto d = contact<>::from_constants(1e300, -0.11, 1e9, 0.9 * 0.555e9, 1.0, 0.555);
-    REFUSES_OR_FINITE(d.slip(1.0), "fretting::contact", is_finite);
-    REFUSES_OR_FINITE(d.worn_scar_depth(), "fretting::contact", is_finite);
+    const auto d = [] {
+        return contact<>::from_constants(1e300, -0.11, 1e9, 0.9 * 0.555e9, 1.0, 0.555);
+    };
+    REFUSES_OR_FINITE(d().slip(1.0), "fretting::contact", is_finite);
+    REFUSES_OR_FINITE(d().worn_scar_depth(), "fretting::contact", is_finite);
 }
 
 TEST_CASE("gap: slip and slip_gradient are infinite one ulp inside a contact edge",
-          "[bad_input][gap][!mayfail]") {
+          "[bad_input][gap]") {
     // Q < 0: slip(1 - ulp) = +inf (wrong sign too); g(1) = g(1 - 2 ulp) = -0.306976511434530
     const auto n = fretting::solve_stick_zone(-0.61568284034474341, -0.22472691520451882);
     REFUSES_OR_FINITE(fretting::slip(n, 0.99999999999999989), "fretting::slip", is_finite);
@@ -740,14 +744,14 @@ TEST_CASE("gap: slip and slip_gradient are infinite one ulp inside a contact edg
 }
 
 TEST_CASE("gap: consistency_residual is NaN for |eps| = 1 and a huge beta_over_f",
-          "[bad_input][gap][!mayfail]") {
+          "[bad_input][gap]") {
     // ln(x+/x-) = -inf (x+ = 0) minus pi beta/f = -inf: -inf + inf
     REFUSES_OR_FINITE(fretting::consistency_residual(1.2598673968951787e-321, -1.0, -1.2359e308),
                       "fretting::consistency_residual", [](double v) { return !std::isnan(v); });
 }
 
 TEST_CASE("gap: worn profile results overflow for |beta_f| > DBL_MAX / 2",
-          "[bad_input][gap][!mayfail]") {
+          "[bad_input][gap]") {
     REFUSES_OR_FINITE(fretting::worn_scar_depth(1e308), "fretting::worn_scar_depth", is_finite);
     REFUSES_OR_FINITE(fretting::worn_profile_minimum(1e308), "fretting::worn_profile_minimum",
                       is_finite);

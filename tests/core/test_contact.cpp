@@ -328,3 +328,48 @@ TEST_CASE("float and long double instantiate", "[contact]") {
     CHECK(static_cast<double>(cf.slip(-0.635e-3f)) ==
           Approx(static_cast<double>(cl.slip(-0.635e-3L))).epsilon(1e-4));
 }
+
+TEST_CASE("contact: units formed without spurious over/underflow, refused when not representable",
+          "[contact][robustness]") {
+    // f p0 = 5e308 overflows although f P and P/(2a) do not: refused in the constructor
+    try {
+        (void)contact<>::from_constants(1e-11, 0.0, 1e299, 0.0, 1e-9, 10.0);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::contact");
+        CHECK(e.parameter() == "f, P, a");
+        CHECK(e.value() == "10, 1e+299, 1e-09");
+        CHECK(std::string(e.what()).find("overflows") != std::string::npos);
+    }
+    // A f p0 a = 2.8e308 overflows: refused
+    try {
+        (void)contact<>::from_constants(1e300, -0.11, 1e9, 0.9 * 0.555e9, 1.0, 0.555);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::contact");
+        CHECK(e.parameter() == "A, f, P");
+    }
+    // A f = 3e-328 underflows, A f p0 a = 1.5e-268 does not: computed
+    const double A = 3.4e-181, f = 8.7e-148, P = 1e60;
+    const auto c = contact<>::from_constants(A, 0.0, P, 0.5 * f * P, 1.0, f);
+    const long double unit = static_cast<long double>(A) * f * P / 2;  // A f p0 a
+    const double delta = static_cast<double>(unit * 4 / static_cast<long double>(pi) *
+                                             std::log(2.0L));  // eqn (19), lambda = 0
+    CHECK(c.full_slip_amplitude() == Approx(delta).epsilon(1e-14));
+    const auto g = c.edge_slip();
+    CHECK(g.leading > 0);
+    CHECK(g.trailing > 0);
+    CHECK(c.slip(1.0) == Approx(static_cast<double>(unit) * fretting::slip(c.stick(), 1.0))
+                             .epsilon(1e-14));
+    CHECK(c.shear(0.99) == Approx(f * P / 2).epsilon(1e-15));
+    CHECK(c.worn_scar_depth() == Approx(A * P / 2 * 2 * std::log(2.0) / pi).epsilon(1e-14));
+    // the largest slip delta overflows although the unit does not: refused
+    try {
+        // unit A f P/2 = 1.2e308, delta/unit = 1.62 (lambda = beta/f = 0.75)
+        (void)contact<>::from_constants(2e299, 0.9, 1e9, 0.9 * 1.2e9, 1.0, 1.2);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::contact");
+        CHECK(e.parameter() == "A, f, P");
+    }
+}

@@ -191,3 +191,46 @@ TEST_CASE("float and long double instantiate", "[crack]") {
     const auto kd = fretting::fretting_crack_sif<32>(sd, 0.7, 0.25);
     CHECK(static_cast<double>(kl.K_I) == Approx(kd.K_I).epsilon(1e-12));
 }
+
+TEST_CASE("fretting_crack_sif for extreme crack depths", "[crack][robustness]") {
+    const auto zone = fretting::solve_stick_zone(0.9, -0.198);
+    const auto rule = fretting::make_edge_crack_rule<16>();
+    // a crack of depth 1e308 a: the contact stresses have decayed; only bulk_stress acts
+    const auto uniform = [](double) { return fretting::stress_state<double>{1.0, 0.0, 0.0}; };
+    const double unit = fretting::edge_crack_sif<16>(rule, 1.0, uniform).K_I;  // 1.12 sqrt(pi)
+    const auto k = fretting::fretting_crack_sif<16>(rule, zone, 0.6, 1e308, 0.5);
+    CHECK(k.K_I == Approx(0.5 * unit * std::sqrt(1e308)).epsilon(1e-6));
+    CHECK(std::abs(k.K_II) < 1e-100);
+    CHECK(std::isfinite(fretting::fretting_crack_sif<16>(zone, 0.6, 1.7e308).K_I));
+    // c y_k underflows to the surface: refused by fretting_crack_sif itself, naming c
+    for (double c : {5e-324, 1e-321}) {
+        try {
+            (void)fretting::fretting_crack_sif<16>(zone, 0.6, c);
+            FAIL("accepted");
+        } catch (const fretting::input_error& e) {
+            CHECK(e.function() == "fretting::fretting_crack_sif");
+            CHECK(e.parameter() == "c");
+            CHECK(std::string(e.allowed()).find("c min_k y_k > 0") != std::string::npos);
+        }
+    }
+    // the smallest accepted depth gives finite SIFs
+    const auto tiny = fretting::fretting_crack_sif<16>(zone, 0.6, 1e-300);
+    CHECK(std::isfinite(tiny.K_I));
+    CHECK(std::isfinite(tiny.K_II));
+    // huge bulk_stress times sqrt(pi c) overflows K: refused, naming c
+    try {
+        (void)fretting::fretting_crack_sif<16>(zone, 0.6, 1e300, 1e300);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::fretting_crack_sif");
+        CHECK(e.parameter() == "c");
+    }
+    // an overflowing f is refused under fretting_crack_sif's own name
+    try {
+        (void)fretting::fretting_crack_sif<16>(zone, 1e308, 1e-3);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::fretting_crack_sif");
+        CHECK(e.parameter() == "f");
+    }
+}

@@ -126,3 +126,49 @@ TEST_CASE("bad material input is refused with the parameter, value and range",
             fretting::compliance_A_rigid_pad(material<>{70e9, 0.51}, plane_state::plane_strain),
         std::domain_error);
 }
+
+TEST_CASE("extreme but finite moduli: no overflow on the way, refusal when the result overflows",
+          "[materials][robustness]") {
+    const auto strain = plane_state::plane_strain;
+    const material<> alu{70e9, 0.33};
+    // A = (kappa + 1)/(4 mu) of a denormal modulus is not representable: refused, naming pad.E
+    try {
+        (void)fretting::compliance_A(material<>{1e-310, 0.3}, alu, strain);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::compliance_A");
+        CHECK(e.parameter() == "pad.E");
+        CHECK(std::string(e.what()).find("overflows") != std::string::npos);
+    }
+    // E = 2 mu (1 + nu) overflows: refused naming mu
+    try {
+        (void)material<>::from_shear_modulus(1e308, 0.3);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::material::from_shear_modulus");
+        CHECK(e.parameter() == "mu");
+        CHECK(e.value() == "1e+308");
+    }
+    // mu = E/(2 (1 + nu)) overflows for nu -> -1: refused naming E
+    try {
+        (void)fretting::shear_modulus(material<>{1.7e308, -0.99999999});
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::shear_modulus");
+        CHECK(e.parameter() == "E");
+    }
+    // ...but A and beta of that material are representable and computed without forming mu
+    const material<> soft{1.7e308, -0.99999999};
+    const double part = (3 + 4 * 0.99999999 + 1) * (1 - 0.99999999) / 2 / 1.7e308;
+    CHECK(fretting::compliance_A(soft, soft, strain) == Approx(2 * part).epsilon(1e-14));
+    CHECK(fretting::dundurs_beta(soft, soft, strain) == 0.0);
+    // the denominator of eqn (2b) used to overflow: beta = -(kappa2 - 1)/(kappa2 + 1)
+    const double k = 3 - 4 * 0.3, rigid = (k - 1) / (k + 1);
+    CHECK(fretting::dundurs_beta(material<>{1.7e308, 0.3}, material<>{1.0, 0.3}, strain) ==
+          Approx(-rigid).epsilon(1e-15));
+    CHECK(fretting::dundurs_beta(material<>{1e-310, 0.3}, material<>{1e308, 0.3}, strain) ==
+          Approx(rigid).epsilon(1e-15));
+    CHECK(fretting::dundurs_beta(material<>{1.7e308, 0.3}, material<>{5e-324, 0.3}, strain) ==
+          Approx(-rigid).epsilon(1e-15));
+    CHECK(fretting::compliance_A(material<>{1.7e308, 0.3}, material<>{1.7e308, 0.3}, strain) > 0);
+}

@@ -189,3 +189,69 @@ TEST_CASE("specimen stress in float and long double", "[specimen_stress]") {
     CHECK(static_cast<double>(c.xx) == Approx(b.xx).epsilon(1e-13));
     CHECK(static_cast<double>(c.yy) == Approx(b.yy).epsilon(1e-13));
 }
+
+TEST_CASE("specimen stress far from the contact and at a denormal depth under an edge",
+          "[specimen_stress][robustness]") {
+    const auto zone = fretting::solve_stick_zone(0.9, -0.198);
+    // straight below at any depth: sigma_yy -> -2P/(pi R), P = 2 p0 a; no cancellation
+    for (double R : {1e8, 1e30, 1e200, 1e308}) {
+        INFO("R = " << R);
+        const auto p = fretting::specimen_stress_pressure(0.0, R);
+        CHECK(p.yy == Approx(-4.0 / pi / R).epsilon(1e-12));
+        CHECK(std::isfinite(p.xx));
+        CHECK(p.xy == 0.0);
+        CHECK(fretting::specimen_stress_uniform_shear(R, 0.0).xx ==
+              Approx(-4.0 / pi / R).epsilon(1e-12));
+        const auto s = fretting::specimen_stress(zone, 0.6, 0.0, R, 0.25);
+        CHECK(std::isfinite(s.xx));
+        CHECK(std::isfinite(s.yy));
+        CHECK(std::isfinite(s.xy));
+        CHECK(s.xx == Approx(0.25).margin(1e-7));
+        const auto t = fretting::specimen_stress(zone, 0.6, R, 0.0);
+        CHECK(std::isfinite(t.xx));
+        CHECK(std::abs(t.xx) < 1e-7);
+    }
+    for (double xi : {1e200, -1e200, 1e308, -1.7e308}) {
+        for (double y : {1e200, 1e308, 1.7e308}) {
+            const auto s = fretting::specimen_stress(zone, 0.6, xi, y);
+            INFO("xi = " << xi << ", y = " << y);
+            CHECK(std::isfinite(s.xx));
+            CHECK(std::isfinite(s.yy));
+            CHECK(std::isfinite(s.xy));
+            CHECK(std::abs(s.yy) < 1e-150);
+        }
+    }
+    // at a denormal depth under an edge, the jump of the pressure gives sigma_xy -> -1/pi and
+    // the shear edge sigma_yy -> 1/pi; sigma_xx of the shear keeps its log singularity:
+    // pi sigma_xx = 2 (ln 2 - ln y) - 1 under the leading edge, finite for every y > 0
+    for (double y : {1.3e-309, 5e-324, 1e-300}) {
+        INFO("y = " << y);
+        CHECK(fretting::specimen_stress_pressure(1.0, y).xy == Approx(-1 / pi).epsilon(1e-15));
+        CHECK(fretting::specimen_stress_pressure(-1.0, y).xy == Approx(1 / pi).epsilon(1e-15));
+        const auto u = fretting::specimen_stress_uniform_shear(-1.0, y);
+        CHECK(u.yy == Approx(1 / pi).epsilon(1e-15));
+        CHECK(u.xx == Approx((2 * (std::log(2.0) - std::log(y)) - 1) / pi).epsilon(1e-14));
+        const auto w = fretting::specimen_stress_uniform_shear(1.0, y);
+        CHECK(w.xx == Approx(-(2 * (std::log(2.0) - std::log(y)) - 1) / pi).epsilon(1e-14));
+        const auto s = fretting::specimen_stress(zone, 0.6, -1.0, y);
+        CHECK(std::isfinite(s.xx));
+        CHECK(std::isfinite(s.yy));
+        CHECK(std::isfinite(s.xy));
+    }
+    // overflow of f times the shear stress, or of the sum with bulk_stress: refused
+    try {
+        (void)fretting::specimen_stress(zone, 1e307, -1.0, 1e-300);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::specimen_stress");
+        CHECK(e.parameter() == "f");
+    }
+    try {
+        // f sigma_shear = 5e307 near the leading edge, plus bulk_stress = 1.7e308
+        (void)fretting::surface_stress_xx(zone, 3e306, -0.999999999999, 1.7e308);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::surface_stress_xx");
+        CHECK(e.parameter() == "bulk_stress");
+    }
+}

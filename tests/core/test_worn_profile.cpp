@@ -183,3 +183,27 @@ TEST_CASE("bad input is refused with the parameter named", "[worn_profile]") {
               "(xi = x/a is pad-centred: the contact is |x| <= a)");
     }
 }
+
+TEST_CASE("worn profile: extreme beta_f, no overflow unless the result overflows",
+          "[worn_profile][robustness]") {
+    const double big = std::numeric_limits<double>::max();
+    // the depth 2 |beta_f| + ... is not representable: refused, naming beta_f
+    try {
+        (void)fretting::worn_scar_depth(1e308);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::worn_scar_depth");
+        CHECK(e.parameter() == "beta_f");
+        CHECK(std::string(e.what()).find("overflows") != std::string::npos);
+    }
+    CHECK(fretting::worn_scar_depth(-8e307) == Approx(1.6e308).epsilon(1e-15));
+    CHECK(fretting::worn_scar_depth(1e300) == 2e300);
+    // the minimum -(2/pi) ln cosh(pi beta_f / 2) = -|beta_f| + (2/pi) ln 2 is finite for all
+    CHECK(fretting::worn_profile_minimum(1e308) == -1e308);
+    CHECK(fretting::worn_profile_minimum(-big) == -big);
+    CHECK(fretting::worn_profile_minimum(30.0) == Approx(-30.0 + two_ln2_over_pi).epsilon(1e-15));
+    CHECK(fretting::worn_profile_minimum(1.0) ==
+          Approx(-2 / pi * std::log(std::cosh(pi / 2))).epsilon(1e-15));
+    CHECK(fretting::worn_profile_minimum(0.999) ==
+          Approx(-2 / pi * std::log(std::cosh(pi * 0.999 / 2))).epsilon(1e-15));
+}

@@ -124,9 +124,14 @@ bool finite(double v) {
     return std::isfinite(v);
 }
 
+/// Whether the last refusal said that the result would overflow (or underflow) the type:
+/// allowed for individually valid inputs whose result is not representable.
+bool last_overflow = false;
+
 /// Runs `call`; input_error is a clean refusal (returns false), anything else traps.
 template <class F>
 bool accepted(F&& call) {
+    last_overflow = false;
     try {
         call();
         return true;
@@ -135,6 +140,7 @@ bool accepted(F&& call) {
         const char* w = e.what();
         FUZZ_CHECK(!e.function().empty() && !e.parameter().empty() && !e.value().empty());
         FUZZ_CHECK(std::strstr(w, " is outside the allowed range ") != nullptr);
+        last_overflow = std::strstr(w, "overflow") != nullptr || std::strstr(w, "underflow");
         return false;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "unexpected exception: %s\n", e.what());
@@ -142,6 +148,15 @@ bool accepted(F&& call) {
     } catch (...) {
         fail("only fretting::input_error may be thrown", __LINE__);
     }
+}
+
+/// Runs `call`, which must be accepted exactly when `valid`, except that a valid input may be
+/// refused because its result overflows the type (the message says so). Returns acceptance.
+template <class F>
+bool accepts(F&& call, bool valid) {
+    const bool acc = accepted(call);
+    if (acc != valid) FUZZ_CHECK(valid && last_overflow);
+    return acc;
 }
 
 /// Whether solve_stick_zone must accept (tau, beta_over_f, bulk_term).
@@ -224,26 +239,24 @@ void fuzz_materials(reader& in) {
     const fretting::material<> pad{E1, nu1}, spec{E2, nu2};
     const bool ok1 = finite(E1) && E1 > 0 && finite(nu1) && nu1 > -1 && nu1 <= 0.5;
     const bool ok2 = finite(E2) && E2 > 0 && finite(nu2) && nu2 > -1 && nu2 <= 0.5;
-    // overflow of mu, A or beta for extreme moduli is a known gap
-    const auto moderate = [](double E) { return E > 1e-290 && E < 1e290; };
-    const bool check =
-        strict || (moderate(E1) && moderate(E2) && nu1 > -1 + 1e-12 && nu2 > -1 + 1e-12);
+    // mu, E, A overflowing for extreme moduli: refused (saying so); beta never overflows
     double k = 0, mu = 0, A = 0, beta = 0, Ar = 0, br = 0, E = 0;
     FUZZ_CHECK(accepted([&] { k = fretting::kappa(nu1, st); }) ==
                (finite(nu1) && nu1 > -1 && nu1 <= 0.5));
     if (finite(nu1) && nu1 > -1 && nu1 <= 0.5) FUZZ_CHECK(finite(k) && k >= 1);
-    FUZZ_CHECK(accepted([&] { mu = fretting::shear_modulus(pad); }) == ok1);
-    FUZZ_CHECK(accepted([&] { E = fretting::material<>::from_shear_modulus(E1, nu1).E; }) == ok1);
-    FUZZ_CHECK(accepted([&] { A = fretting::compliance_A(pad, spec, st); }) == (ok1 && ok2));
+    const bool mu_acc = accepts([&] { mu = fretting::shear_modulus(pad); }, ok1);
+    const bool E_acc =
+        accepts([&] { E = fretting::material<>::from_shear_modulus(E1, nu1).E; }, ok1);
+    const bool A_acc = accepts([&] { A = fretting::compliance_A(pad, spec, st); }, ok1 && ok2);
     FUZZ_CHECK(accepted([&] { beta = fretting::dundurs_beta(pad, spec, st); }) == (ok1 && ok2));
-    FUZZ_CHECK(accepted([&] { Ar = fretting::compliance_A_rigid_pad(spec, st); }) == ok2);
+    const bool Ar_acc = accepts([&] { Ar = fretting::compliance_A_rigid_pad(spec, st); }, ok2);
     FUZZ_CHECK(accepted([&] { br = fretting::dundurs_beta_rigid_pad(spec, st); }) == ok2);
-    if (ok1 && check) FUZZ_CHECK(finite(mu) && mu > 0 && finite(E) && E > 0);
-    if (ok1 && ok2 && check) {
-        FUZZ_CHECK(finite(A) && A > 0);
-        FUZZ_CHECK(finite(beta) && beta > -1 && beta < 1);
-    }
-    if (ok2 && check) FUZZ_CHECK(finite(Ar) && Ar > 0 && finite(br) && br > -1 && br <= 0);
+    if (mu_acc) FUZZ_CHECK(finite(mu) && mu > 0);
+    if (E_acc) FUZZ_CHECK(finite(E) && E > 0);
+    if (A_acc) FUZZ_CHECK(finite(A) && A > 0);
+    if (ok1 && ok2) FUZZ_CHECK(finite(beta) && beta > -1 && beta < 1);
+    if (Ar_acc) FUZZ_CHECK(finite(Ar) && Ar > 0);
+    if (ok2) FUZZ_CHECK(finite(br) && br > -1 && br <= 0);
 }
 
 void fuzz_stick_zone(reader& in) {
@@ -350,7 +363,7 @@ void fuzz_worn_profile(reader& in) {
     FUZZ_CHECK(accepted([&] { ex = fretting::worn_profile_extremum(bf); }) == b_ok);
     FUZZ_CHECK(accepted([&] { mn = fretting::worn_profile_minimum(bf); }) == b_ok);
     FUZZ_CHECK(accepted([&] { ed = fretting::worn_profile_edges(bf); }) == b_ok);
-    FUZZ_CHECK(accepted([&] { dp = fretting::worn_scar_depth(bf); }) == b_ok);
+    const bool dp_acc = accepts([&] { dp = fretting::worn_scar_depth(bf); }, b_ok);
     if (x_ok && b_ok) {
         FUZZ_CHECK(finite(h) && h == hm);                  // mirror symmetry, bit for bit
         FUZZ_CHECK(h >= mn - 1e-15 * (1 + std::abs(bf)));  // the extremum is the minimum
@@ -359,9 +372,10 @@ void fuzz_worn_profile(reader& in) {
     if (b_ok) {
         FUZZ_CHECK(finite(ex) && std::abs(ex) <= 1);
         FUZZ_CHECK(finite(ed.leading) && finite(ed.trailing));
-        // 2 |beta_f| overflows for |beta_f| > DBL_MAX / 2 (known gap)
-        if (strict || std::abs(bf) < 1e307)
-            FUZZ_CHECK(finite(mn) && mn <= 0 && finite(dp) && dp > 0);
+        FUZZ_CHECK(finite(mn) && mn <= 0);
+        // the depth 2 |beta_f| + ... overflows for |beta_f| > DBL_MAX / 2: refused, saying so
+        if (dp_acc) FUZZ_CHECK(finite(dp) && dp > 0);
+        if (std::abs(bf) < 8e307) FUZZ_CHECK(dp_acc);
     }
 }
 
@@ -392,21 +406,18 @@ void fuzz_contact(reader& in) {
                               std::abs(Q) <= f * P;
         if (moderate) {
             const double bulk = eps2 / (f * p0 * A);
-            if (finite(bulk) && stick_zone_valid(Q / (f * P), beta / f, bulk)) FUZZ_CHECK(ok);
+            // (or refuse saying that a unit or the largest result overflows)
+            if (finite(bulk) && stick_zone_valid(Q / (f * P), beta / f, bulk))
+                FUZZ_CHECK(ok || last_overflow);
         }
     }
     if (!ok) return;
-    const double fp0 = c.friction() * c.p0();
-    const double unit = c.A() * fp0 * c.half_width();
-    // f p0, A f p0 a or A p0 a overflowing is a known gap (the constructor accepts it)
-    const double h_unit = c.A() * c.p0() * c.half_width();
-    // (and underflow of the intermediate A f for a denormal f)
-    const auto moderate = [](double v) { return v > 1e-290 && v < 1e290; };
-    const bool check = strict || (finite(8 * fp0) && finite(64 * unit) && finite(64 * h_unit) &&
-                                  moderate(unit) && moderate(h_unit) && moderate(c.A()) &&
-                                  moderate(c.friction()) && moderate(c.normal_force()) &&
-                                  moderate(c.half_width()) && moderate(c.A() * c.friction()) &&
-                                  moderate(c.A() * c.p0()) && moderate(c.A() * fp0));
+    // the units in long double (wider exponent range): f p0 and the slip scale A f p0 a; the
+    // constructor refuses a contact whose units or largest results overflow
+    using ld = long double;
+    const double fp0 = static_cast<double>(ld(c.friction()) * ld(c.normal_force()) /
+                                           (2 * ld(c.half_width())));
+    const double unit = c.full_slip_amplitude();  // delta = A f p0 a (4/pi) ln(..) >= 0.88 unit
     const double sg = c.tangential_force() < 0 ? -1.0 : 1.0;
     FUZZ_CHECK(c.stick().sign == sg);
     FUZZ_CHECK(finite(c.tau()) && std::abs(c.tau()) <= 1);
@@ -416,7 +427,7 @@ void fuzz_contact(reader& in) {
     const double ratio = c.slip_ratio();
     FUZZ_CHECK(finite(ratio) && ratio >= 0 && ratio <= 1);
     FUZZ_CHECK(!std::isnan(c.consistency_residual()));
-    if (check) {
+    {
         const auto e = c.edge_slip();
         FUZZ_CHECK(finite(e.leading) && finite(e.trailing));
         FUZZ_CHECK(finite(c.full_slip_amplitude()) && c.full_slip_amplitude() > 0);
@@ -429,10 +440,10 @@ void fuzz_contact(reader& in) {
         FUZZ_CHECK(accepted([&] { q = c.shear(x); }) == finite(x));
         FUZZ_CHECK(accepted([&] { g = c.slip(x); }) == inside);
         FUZZ_CHECK(accepted([&] { h = c.worn_profile(x); }) == inside);
-        if (!check) continue;
         if (finite(x)) FUZZ_CHECK(finite(q) && sg * q >= 0 && std::abs(q) <= fp0 * (1 + 4 * eps_d));
         if (inside) {
             FUZZ_CHECK(finite(g) && sg * g >= -8 * eps_d * std::max(unit, std::abs(g)));
+            FUZZ_CHECK(std::abs(g) <= unit * (1 + 64 * eps_d));  // |g| <= delta
             FUZZ_CHECK(finite(h));
         }
     }
@@ -477,24 +488,22 @@ void fuzz_specimen_stress(reader& in) {
     const bool ok = point && finite(f) && f > 0 && finite(bulk);
     fretting::stress_state<> st{}, sp{}, su{}, ss{};
     double sxx = 0;
-    FUZZ_CHECK(accepted([&] { st = fretting::specimen_stress(s, f, xi, y, bulk); }) == ok);
+    const bool st_acc = accepts([&] { st = fretting::specimen_stress(s, f, xi, y, bulk); }, ok);
     FUZZ_CHECK(accepted([&] { sp = fretting::specimen_stress_pressure(xi, y); }) == point);
     FUZZ_CHECK(accepted([&] { su = fretting::specimen_stress_uniform_shear(xi, y); }) == point);
     FUZZ_CHECK(accepted([&] { ss = fretting::specimen_stress_shear(s, xi, y); }) == point);
     const bool surface_ok = finite(xi) && std::abs(xi) != 1 && finite(f) && f > 0 && finite(bulk);
-    FUZZ_CHECK(accepted([&] { sxx = fretting::surface_stress_xx(s, f, xi, bulk); }) == surface_ok);
-    // NaN far from the contact, infinities at a denormal depth under an edge, and overflow for
-    // huge f or bulk_stress are known gaps
-    const bool near = std::abs(xi) < 1e6 && y < 1e6 && (y == 0 || y > 1e-300) && f < 1e100 &&
-                      std::abs(bulk) < 1e290;
-    const bool check = strict || near;
-    if (!check) return;
+    const bool sxx_acc =
+        accepts([&] { sxx = fretting::surface_stress_xx(s, f, xi, bulk); }, surface_ok);
+    // finite everywhere (far field, denormal depth under an edge); only f times the shear
+    // stress or the sum with bulk_stress may overflow: refused, saying so
     const auto fin = [](const fretting::stress_state<>& v) {
         return finite(v.xx) && finite(v.yy) && finite(v.xy);
     };
     if (point) FUZZ_CHECK(fin(sp) && fin(su) && fin(ss));
-    if (ok) FUZZ_CHECK(fin(st));
-    if (surface_ok) FUZZ_CHECK(finite(sxx));
+    if (st_acc) FUZZ_CHECK(fin(st));
+    if (sxx_acc) FUZZ_CHECK(finite(sxx));
+    if (ok && f < 1e290 && std::abs(bulk) < 1e300) FUZZ_CHECK(st_acc);
 }
 
 void fuzz_crack(reader& in) {
@@ -507,14 +516,12 @@ void fuzz_crack(reader& in) {
     const bool ok = finite(f) && f > 0 && finite(c) && c > 0 && finite(bulk);
     fretting::stress_intensity<> k{};
     const bool acc = accepted([&] { k = fretting::fretting_crack_sif<8>(rule, s, f, c, bulk); });
-    // c y_k underflowing to 0 is refused by an inner function; c huge gives NaN (known gaps)
-    const bool moderate = c > 1e-290 && c < 1e6 && f < 1e100 && std::abs(bulk) < 1e290;
-    if (strict || moderate) {
-        FUZZ_CHECK(acc == ok);
-        if (ok) FUZZ_CHECK(finite(k.K_I) && finite(k.K_II));
-    } else if (!ok) {
-        FUZZ_CHECK(!acc);
-    }
+    // refusals name fretting_crack_sif itself; for valid (f, c, bulk) only a too small c (the
+    // shallowest collocation depth c y_k underflows) or an overflowing result is refused
+    if (acc) FUZZ_CHECK(ok && finite(k.K_I) && finite(k.K_II));
+    if (!ok) FUZZ_CHECK(!acc);
+    if (ok && !acc) FUZZ_CHECK(last_overflow || c < 1e-300);
+    if (ok && c > 1e-300 && f < 1e290 && std::abs(bulk) < 1e150) FUZZ_CHECK(acc);
 }
 
 }  // namespace

@@ -487,7 +487,7 @@ TEST_CASE("bad input: friction_from_stick_width and tangential_force_for_stick_w
 
 // ============================================================================ known gaps (lead)
 
-TEST_CASE("gap: route helpers do not validate alpha, eps, lambda", "[bad_input][gap][!mayfail]") {
+TEST_CASE("gap: route helpers do not validate alpha, eps, lambda", "[bad_input][gap]") {
     // NaN: gsl_error (GSL_EBADFUNC) instead of input_error; alpha > 1 or |eps| > 1 - alpha:
     // a silent number
     REFUSES_GAP(fg::stick_reduction_integral(nan_v, 0.0).value,
@@ -511,7 +511,7 @@ TEST_CASE("gap: route helpers do not validate alpha, eps, lambda", "[bad_input][
 }
 
 TEST_CASE("gap: specimen_stress_quadrature accepts a non-finite bulk_stress",
-          "[bad_input][gap][!mayfail]") {
+          "[bad_input][gap]") {
     REFUSES_GAP(fg::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, nan_v).value.xx,
                 "fretting::gsl::specimen_stress_quadrature");
     REFUSES_GAP(fg::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, inf_v).value.xx,

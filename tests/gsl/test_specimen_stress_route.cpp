@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <string>
 
 TEST_CASE("eqn (9) of the quadrature route equals fretting::shear", "[crack_route]") {
     for (double tau : {1.0, 0.9, 0.5, -0.7})
@@ -77,4 +79,20 @@ TEST_CASE("quadrature route refuses bad input", "[crack_route][errors]") {
                     fretting::input_error);
     CHECK_THROWS_AS(fretting::gsl::specimen_stress_quadrature(s, -0.7, 0.0, 1.0),
                     fretting::input_error);
+}
+
+TEST_CASE("specimen_stress_quadrature refuses a non-finite bulk_stress", "[specimen_stress]") {
+    const auto zone = fretting::solve_stick_zone(0.9, -0.198);
+    for (double b : {std::numeric_limits<double>::quiet_NaN(),
+                     std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()}) {
+        try {
+            (void)fretting::gsl::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, b);
+            FAIL("accepted");
+        } catch (const fretting::input_error& e) {
+            CHECK(e.function() == "fretting::gsl::specimen_stress_quadrature");
+            CHECK(e.parameter() == "bulk_stress");
+            CHECK(std::string(e.allowed()) == "(a finite number)");
+        }
+    }
 }

@@ -73,6 +73,7 @@ inline stress_quadrature_result specimen_stress_quadrature(const fretting::stick
                               "depth below the surface in units of a (quadrature needs y > 0)");
     fretting::detail::require(std::isfinite(xi), fn, "xi", xi, "a finite number");
     fretting::detail::require(std::isfinite(f) && f > 0.0, fn, "f", f, "0 < f < infinity");
+    fretting::detail::require_finite(fn, "bulk_stress", bulk_stress);
     std::array<double, 8> cuts{};
     std::size_t n = 0;
     cuts[n++] = -1.0;
