@@ -40,6 +40,7 @@ if(FRETTING_WITH_GSL)
 endif()
 
 include(cmake/FrettingWarnings.cmake)
+include(cmake/FrettingDocs.cmake)  # target `docs` when Doxygen is installed
 
 if(FRETTING_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 // fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
+// (This header is MIT; a program that links fretting::gsl links GSL, which is GPL-3.)
 //
 // Inverse problems on the closed forms (Brent root finding, GSL):
 //   - the friction coefficient f from the loads P, Q (per unit length), the materials (A, beta),

@@ -1,5 +1,6 @@
 // fretting — exact solutions for worn flat fretting contacts (Faanes 1996).
-// SPDX-License-Identifier: GPL-3.0-or-later
+// SPDX-License-Identifier: MIT
+// (This header is MIT; a program that links fretting::gsl links GSL, which is GPL-3.)
 //
 // The paper's numerical route for the slip, eqn (15), by GSL quadrature: an independent check
 // of the closed forms of slip.hpp (which it does not use).
@@ -11,8 +12,9 @@
 //
 // (paper coordinates a = 1, x from the stick-zone centre, x-+ as printed below eqn (8)). The
 // slip is g(x) = int_{+-b}^{x} dg/dx; its stick-zone term is integrated over x inside the
-// s-integral (Fubini), int_{xs}^{x} dv/(v/b - s) = b ln((x/b - s)/(xs/b - s)), so every g is
-// two one-dimensional QAGS integrals:
+// s-integral (Fubini), int_{xs}^{x} dv/(v/b - s) = b ln((x/b - s)/(xs/b - s)). The elementary
+// terms (lambda and the logarithm of the uniform shear) are integrated analytically; the
+// stick-zone term, the one under test, is one QAGS integral on pieces graded towards s = +-1:
 //
 //   g = lambda (x - xs) + (1/pi) int_{xs}^{x} ln((1 - eps + v)/(1 + eps - v)) dv
 //       - (2 alpha / pi^2) int_{-1}^{1} K(s) ln((X - s)/(Xs - s)) ds,   X = x/b, Xs = +-1.
