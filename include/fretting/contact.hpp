@@ -231,19 +231,26 @@ private:
         // The units of the results, each formed as one scaled product: A f = 3e-328 would
         // underflow on the way to A f p0 a = 1.5e-268, and f p0 may overflow although f P
         // and p0 do not. A unit that is not representable is refused here.
-        const Real half(0.5);
+        const Real half = Real(1) / Real(2);
         shear_unit_ = detail::scaled_product({f, P, half}, {a});
         slip_unit_ = detail::scaled_product({A, f, P, half});
         worn_unit_ = detail::scaled_product({A, P, half});
-        if (!detail::is_finite(shear_unit_))
+        if (!(detail::is_finite(shear_unit_) && shear_unit_ > Real(0)))
             refuse_combination("f, P, a", {f, P, a}, "0 < f P/(2a) < infinity in this precision",
-                               "the combination overflows the shear unit f p0 (Pa)");
-        if (!detail::is_finite(slip_unit_))
+                               shear_unit_ > Real(0)
+                                   ? "the combination overflows the shear unit f p0 (Pa)"
+                                   : "the combination underflows the shear unit f p0 (Pa) to 0");
+        if (!(detail::is_finite(slip_unit_) && slip_unit_ > Real(0)))
             refuse_combination("A, f, P", {A, f, P}, "0 < A f P/2 < infinity in this precision",
-                               "the combination overflows the slip unit A f p0 a (m)");
-        if (!detail::is_finite(worn_unit_))
+                               slip_unit_ > Real(0)
+                                   ? "the combination overflows the slip unit A f p0 a (m)"
+                                   : "the combination underflows the slip unit A f p0 a (m) to 0");
+        if (!(detail::is_finite(worn_unit_) && worn_unit_ > Real(0)))
             refuse_combination("A, P", {A, P}, "0 < A P/2 < infinity in this precision",
-                               "the combination overflows the worn-profile unit A p0 a (m)");
+                               worn_unit_ > Real(0)
+                                   ? "the combination overflows the worn-profile unit A p0 a (m)"
+                                   : "the combination underflows the worn-profile unit A p0 a "
+                                     "(m) to 0");
         // eps2/(f p0 A) = 2 a eps2/(f P A); exactly 0 without a bulk strain
         bulk_term_ = bulk_strain == Real(0)
                          ? Real(0)

@@ -10,6 +10,7 @@
 #include <fretting/error.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace fretting {
@@ -34,12 +35,13 @@ struct material {
         detail::require(detail::is_finite(nu) && nu > Real(-1) && nu <= Real(0.5),
                         "fretting::material::from_shear_modulus", "nu", nu, "-1 < nu <= 0.5");
         const Real E = Real(2) * mu * (Real(1) + nu);
-        if (!detail::is_finite(E))
-            throw input_error("fretting::material::from_shear_modulus", "mu",
-                              detail::format_value(mu),
-                              "0 < 2 mu (1 + nu) < infinity in this precision (nu = " +
-                                  detail::format_value(nu) + ")",
-                              "the combination E = 2 mu (1 + nu) overflows");
+        if (!(detail::is_finite(E) && E > Real(0)))
+            throw input_error(
+                "fretting::material::from_shear_modulus", "mu", detail::format_value(mu),
+                "0 < 2 mu (1 + nu) < infinity in this precision (nu = " + detail::format_value(nu) +
+                    ")",
+                E > Real(0) ? "the combination E = 2 mu (1 + nu) overflows"
+                            : "the combination E = 2 mu (1 + nu) underflows to 0");
         return material{E, nu};
     }
 };
@@ -82,6 +84,16 @@ Real shear_modulus_ratio(const material<Real>& m1, const material<Real>& m2) {
     return ldexp((f1 / f2) * ((Real(1) + m2.nu) / (Real(1) + m1.nu)), e1 - e2);
 }
 
+/// |beta| < 1 holds exactly, but near nu -> -1 in plane stress (|beta| -> 1 - (1 + nu)/2) the
+/// quotient can round to +-1: return the nearest value inside, within an ulp of the true one.
+template <class Real>
+Real inside_unit_interval(const Real& b) {
+    const Real edge = Real(1) - std::numeric_limits<Real>::epsilon() / Real(2);
+    if (b >= Real(1)) return edge;
+    if (b <= Real(-1)) return -edge;
+    return b;
+}
+
 /// Refuses a compliance A that overflows (a denormal modulus) or underflows to 0.
 template <class Real>
 void check_compliance(const char* function, const Real& c1, const Real& c2, const Real& A,
@@ -117,11 +129,13 @@ Real shear_modulus(const material<Real>& m) {
     detail::require(detail::is_finite(m.nu) && m.nu > Real(-1) && m.nu <= Real(0.5),
                     "fretting::shear_modulus", "nu", m.nu, "-1 < nu <= 0.5");
     const Real mu = m.E / (Real(2) * (Real(1) + m.nu));
-    if (!detail::is_finite(mu))
-        throw input_error("fretting::shear_modulus", "E", detail::format_value(m.E),
-                          "0 < E/(2 (1 + nu)) < infinity in this precision (nu = " +
-                              detail::format_value(m.nu) + ")",
-                          "the combination mu = E/(2 (1 + nu)) of E and nu overflows");
+    if (!(detail::is_finite(mu) && mu > Real(0)))
+        throw input_error(
+            "fretting::shear_modulus", "E", detail::format_value(m.E),
+            "0 < E/(2 (1 + nu)) < infinity in this precision (nu = " + detail::format_value(m.nu) +
+                ")",
+            mu > Real(0) ? "the combination mu = E/(2 (1 + nu)) of E and nu overflows"
+                         : "the combination mu = E/(2 (1 + nu)) of E and nu underflows to 0");
     return mu;
 }
 
@@ -148,9 +162,11 @@ Real dundurs_beta(const material<Real>& pad, const material<Real>& specimen, pla
     // the ratio r <= 1 (an underflow to 0 is the rigid-body limit, right to rounding).
     const Real r = detail::shear_modulus_ratio(pad, specimen);  // mu1/mu2
     if (r <= Real(1))
-        return ((k1 - Real(1)) - r * (k2 - Real(1))) / ((k1 + Real(1)) + r * (k2 + Real(1)));
+        return detail::inside_unit_interval(((k1 - Real(1)) - r * (k2 - Real(1))) /
+                                            ((k1 + Real(1)) + r * (k2 + Real(1))));
     const Real s = detail::shear_modulus_ratio(specimen, pad);  // mu2/mu1 < 1
-    return (s * (k1 - Real(1)) - (k2 - Real(1))) / (s * (k1 + Real(1)) + (k2 + Real(1)));
+    return detail::inside_unit_interval((s * (k1 - Real(1)) - (k2 - Real(1))) /
+                                        (s * (k1 + Real(1)) + (k2 + Real(1))));
 }
 
 /// Compliance A for a rigid pad (mu1 -> infinity): (kappa2 + 1)/(4 mu2).
@@ -171,7 +187,7 @@ template <class Real>
 Real dundurs_beta_rigid_pad(const material<Real>& specimen, plane_state state) {
     detail::check_material("fretting::dundurs_beta_rigid_pad", "specimen", specimen, state);
     const Real k2 = kappa(specimen.nu, state);
-    return -(k2 - Real(1)) / (k2 + Real(1));
+    return detail::inside_unit_interval(-(k2 - Real(1)) / (k2 + Real(1)));
 }
 
 }  // namespace fretting

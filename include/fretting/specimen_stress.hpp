@@ -72,21 +72,25 @@ cplx<Real> operator*(const cplx<Real>& a, const cplx<Real>& b) {
     return {a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re};
 }
 template <class Real>
-cplx<Real> operator/(const cplx<Real>& a, const cplx<Real>& b) {
+cplx<Real> smith_divide(const cplx<Real>& a, const cplx<Real>& b) {
     using std::abs;
-    const Real big = (std::numeric_limits<Real>::max)() / Real(4);
-    if (abs(b.re) > big || abs(b.im) > big) {  // Smith's d = b.re + b.im r would overflow
-        const Real q(0.25);
-        const cplx<Real> bs{b.re * q, b.im * q};
-        const cplx<Real> r = a / bs;
-        return {r.re * q, r.im * q};
-    }
     if (abs(b.re) >= abs(b.im)) {  // Smith's algorithm
         const Real r = b.im / b.re, d = b.re + b.im * r;
         return {(a.re + a.im * r) / d, (a.im - a.re * r) / d};
     }
     const Real r = b.re / b.im, d = b.re * r + b.im;
     return {(a.re * r + a.im) / d, (a.im * r - a.re) / d};
+}
+template <class Real>
+cplx<Real> operator/(const cplx<Real>& a, const cplx<Real>& b) {
+    using std::abs;
+    const Real big = (std::numeric_limits<Real>::max)() / Real(4);
+    if (abs(b.re) > big || abs(b.im) > big) {  // Smith's d = b.re + b.im r would overflow
+        const Real q = Real(1) / Real(4);
+        const cplx<Real> r = smith_divide(a, cplx<Real>{b.re * q, b.im * q});
+        return {r.re * q, r.im * q};
+    }
+    return smith_divide(a, b);
 }
 template <class Real>
 Real cabs(const cplx<Real>& a) {
@@ -205,7 +209,7 @@ void check_point(const char* fn, const Real& xi, const Real& y) {
 /// alpha overflows: Z = alpha zeta = w' + sqrt(w' - alpha) sqrt(w' + alpha), 1/zeta = alpha/Z
 /// (|1/zeta| < 1 in the body), and y C2 = (2 y / R) [r1/zeta/(1 + r1/zeta) + r2/zeta/(1 -
 /// r2/zeta)] with R = alpha sqrt(W - 1) sqrt(W + 1), |y/R| <= 1. For |w'| near the overflow
-/// threshold everything is halved first (sc = 1/2), which the ratios do not see.
+/// threshold everything is scaled by sc = 1/4 first (Z ~ 2 w'), which the ratios do not see.
 template <class Real>
 stress_state<Real> stick_reduction_stress(const stick_zone<Real>& s, const Real& xp,
                                           const Real& y) {
@@ -213,7 +217,7 @@ stress_state<Real> stick_reduction_stress(const stick_zone<Real>& s, const Real&
     const cplx<Real> one{Real(1), Real(0)};
     const Real xs = xp + s.eps_pos;
     const Real big = (std::numeric_limits<Real>::max)() / Real(16);
-    const Real sc = (abs(xs) > big || y > big) ? Real(1) / Real(2) : Real(1);
+    const Real sc = (abs(xs) > big || y > big) ? Real(1) / Real(4) : Real(1);
     const cplx<Real> ws{sc * xs, sc * y}, as{sc * s.alpha, Real(0)};
     const cplx<Real> R = csqrt(ws - as) * csqrt(ws + as);  // sc alpha sqrt(W - 1) sqrt(W + 1)
     const cplx<Real> Z = ws + R;                           // sc alpha zeta

@@ -359,10 +359,20 @@ TEST_CASE("contact: units formed without spurious over/underflow, refused when n
     const auto g = c.edge_slip();
     CHECK(g.leading > 0);
     CHECK(g.trailing > 0);
-    CHECK(c.slip(1.0) == Approx(static_cast<double>(unit) * fretting::slip(c.stick(), 1.0))
-                             .epsilon(1e-14));
+    CHECK(c.slip(1.0) ==
+          Approx(static_cast<double>(unit) * fretting::slip(c.stick(), 1.0)).epsilon(1e-14));
     CHECK(c.shear(0.99) == Approx(f * P / 2).epsilon(1e-15));
     CHECK(c.worn_scar_depth() == Approx(A * P / 2 * 2 * std::log(2.0) / pi).epsilon(1e-14));
+    // A f p0 a = 6.7e-606 is not representable (underflows to 0): refused, saying so
+    try {
+        (void)contact<>::from_constants(2.0998431416322412e-302, 0.0, 1.0389848877867859e-303,
+                                        0.5 * 0.635 * 1.0389848877867859e-303, 0.5, 0.635);
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::contact");
+        CHECK(e.parameter() == "A, f, P");
+        CHECK(std::string(e.what()).find("underflows") != std::string::npos);
+    }
     // the largest slip delta overflows although the unit does not: refused
     try {
         // unit A f P/2 = 1.2e308, delta/unit = 1.62 (lambda = beta/f = 0.75)

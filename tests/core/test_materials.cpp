@@ -172,3 +172,28 @@ TEST_CASE("extreme but finite moduli: no overflow on the way, refusal when the r
           Approx(-rigid).epsilon(1e-15));
     CHECK(fretting::compliance_A(material<>{1.7e308, 0.3}, material<>{1.7e308, 0.3}, strain) > 0);
 }
+
+TEST_CASE("beta stays inside (-1, 1) where the quotient rounds to -+1", "[materials][robustness]") {
+    // plane stress, nu = -1 + 2^-53: -(kappa - 1)/(kappa + 1) = -(1 - nu)/2 = -(1 - 2^-54)
+    const material<> m{1e12, -0.99999999999999989};
+    const double b = fretting::dundurs_beta_rigid_pad(m, plane_state::plane_stress);
+    CHECK(b > -1.0);
+    CHECK(b == Approx(-1.0).epsilon(1e-15));
+    const double b2 = fretting::dundurs_beta(material<>{1e-300, m.nu}, material<>{1e12, 0.3},
+                                             plane_state::plane_stress);
+    CHECK(b2 < 1.0);
+    CHECK(b2 == Approx(1.0).epsilon(1e-15));
+}
+
+TEST_CASE("shear modulus underflowing to 0 is refused", "[materials][robustness]") {
+    try {
+        (void)fretting::shear_modulus(material<>{4.9406564584124654e-324, 0.0});
+        FAIL("accepted");
+    } catch (const fretting::input_error& e) {
+        CHECK(e.function() == "fretting::shear_modulus");
+        CHECK(e.parameter() == "E");
+        CHECK(std::string(e.what()).find("underflows") != std::string::npos);
+    }
+    CHECK_THROWS_AS(material<>::from_shear_modulus(4.9406564584124654e-324, -0.9),
+                    fretting::input_error);
+}

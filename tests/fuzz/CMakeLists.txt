@@ -9,14 +9,8 @@ endif()
 
 set(FRETTING_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                         -fno-omit-frame-pointer)
-option(FRETTING_FUZZ_STRICT
-       "Fuzz without the exemptions for the known overflow gaps (docs/robustness.md)" OFF)
-
 add_executable(fuzz_public_api fuzz_public_api.cpp)
 target_link_libraries(fuzz_public_api PRIVATE fretting::fretting)
 target_compile_options(fuzz_public_api PRIVATE ${FRETTING_FUZZ_FLAGS})
 target_link_options(fuzz_public_api PRIVATE ${FRETTING_FUZZ_FLAGS})
-if(FRETTING_FUZZ_STRICT)
-  target_compile_definitions(fuzz_public_api PRIVATE FRETTING_FUZZ_STRICT=1)
-endif()
 fretting_strict_warnings(fuzz_public_api)

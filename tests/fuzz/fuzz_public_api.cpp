@@ -11,9 +11,9 @@
 // validity itself and checks both ways). Any other exception, a NaN for accepted input, or a
 // broken invariant calls __builtin_trap(). ASan and UBSan findings abort too.
 //
-// Known gaps (overflow for extreme but finite arguments, docs/robustness.md "Gaps") are exempt
-// from the finiteness check unless FRETTING_FUZZ_STRICT is defined (CMake option
-// FRETTING_FUZZ_STRICT=ON).
+// Strict: an accepted input must give finite results; an input that is valid but whose result is
+// not representable must be refused with a message saying so (it overflows or underflows "in
+// this precision"). There are no exemptions left (the former FRETTING_FUZZ_STRICT gaps are fixed).
 #include <fretting/fretting.hpp>
 
 #include <algorithm>
@@ -25,12 +25,6 @@
 #include <cstring>
 #include <exception>
 #include <limits>
-
-#if defined(FRETTING_FUZZ_STRICT)
-constexpr bool strict = true;
-#else
-constexpr bool strict = false;
-#endif
 
 namespace {
 
@@ -140,7 +134,9 @@ bool accepted(F&& call) {
         const char* w = e.what();
         FUZZ_CHECK(!e.function().empty() && !e.parameter().empty() && !e.value().empty());
         FUZZ_CHECK(std::strstr(w, " is outside the allowed range ") != nullptr);
-        last_overflow = std::strstr(w, "overflow") != nullptr || std::strstr(w, "underflow");
+        last_overflow = std::strstr(w, "overflow") != nullptr ||
+                        std::strstr(w, "underflow") != nullptr ||
+                        std::strstr(w, "in this precision") != nullptr;
         return false;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "unexpected exception: %s\n", e.what());
@@ -214,12 +210,10 @@ void check_zone(const fretting::stick_zone<>& s, double tau, reader& in) {
         FUZZ_CHECK(accepted([&] { dg = fretting::slip_gradient(s, xi); }) == inside);
         if (!inside) continue;
         FUZZ_CHECK(finite(q) && sg * q >= 0 && sg * q <= 1);
-        // slip = +-inf one ulp inside an edge is a known gap
-        const bool at_edge = !strict && std::abs(xi) > 1 - 4 * eps_d;
-        FUZZ_CHECK((finite(g) && sg * g >= -tol) || (at_edge && !std::isnan(g)));
+        FUZZ_CHECK(finite(g) && sg * g >= -tol);
         FUZZ_CHECK(!std::isnan(dg));
-        // log singularity at the edges only (inf one ulp inside an edge is a known gap)
-        FUZZ_CHECK(finite(dg) || std::abs(xi) == 1 || (!strict && std::abs(xi) > 1 - 4 * eps_d));
+        // log singularity at the edges only
+        FUZZ_CHECK(finite(dg) || std::abs(xi) == 1);
         if (g != 0) FUZZ_CHECK(std::abs(q) == 1);  // slipping: |q| = f p0
         // eqn (9) in its own coordinate t = x/b
         const double t = in.real(-1.0, 1.0);
@@ -296,15 +290,17 @@ void fuzz_alpha_eps(reader& in) {
                     std::abs(eps) <= (1 - alpha) + 8 * eps_d;
     const bool ok = ae && finite(bof) && finite(bulk);
     double r = 0, r2 = 0, c = 0;
-    FUZZ_CHECK(accepted([&] { r = fretting::consistency_residual(alpha, eps, bof, bulk); }) == ok);
-    FUZZ_CHECK(accepted([&] { r2 = fretting::consistency_residual(alpha, eps, bof, bulk, qs); }) ==
-               (ok && (qs == 1 || qs == -1)));
+    const bool r_acc =
+        accepts([&] { r = fretting::consistency_residual(alpha, eps, bof, bulk); }, ok);
+    const bool r2_acc =
+        accepts([&] { r2 = fretting::consistency_residual(alpha, eps, bof, bulk, qs); },
+                ok && (qs == 1 || qs == -1));
     FUZZ_CHECK(accepted([&] { c = fretting::tangential_force_coefficient(alpha, eps); }) == ae);
-    // +-inf where x- or x+ is 0 (alpha = 0, |eps| = 1) or lambda overflows; never NaN (but
-    // inf - inf = NaN when both happen is a known gap)
-    const bool huge = !strict && !(std::abs(bof) + std::abs(bulk) < 1e300);
-    if (ok && !huge) FUZZ_CHECK(!std::isnan(r));
-    if (ok && !huge && (qs == 1 || qs == -1)) FUZZ_CHECK(!std::isnan(r2));
+    // +-inf where x- or x+ is 0 (alpha = 0, |eps| = 1); never NaN (pi lambda overflowing is
+    // refused)
+    if (r_acc) FUZZ_CHECK(!std::isnan(r));
+    if (r2_acc) FUZZ_CHECK(!std::isnan(r2));
+    if (ok && std::abs(bof) + std::abs(bulk) < 1e300) FUZZ_CHECK(r_acc);
     if (ae) FUZZ_CHECK(finite(c) && c >= 0 && c <= 1);
     const bool a_ok = finite(alpha) && alpha >= 0 && alpha <= 1;
     double ts = 0, tc = 0, sz = 0;
@@ -327,10 +323,11 @@ void fuzz_shear_forms(reader& in) {
     if (a_ok && x_ok) FUZZ_CHECK(finite(q) && q >= 0 && q <= 1);
     const bool c_ok = finite(tau) && std::abs(tau) <= 1 && finite(bof) && finite(bulk) &&
                       finite(xi) && std::abs(xi) < 1;
-    FUZZ_CHECK(accepted([&] { c = fretting::shear_complete_stick(tau, bof, xi, bulk); }) == c_ok);
-    // (2 tau/pi + lambda xi)/sqrt(1 - xi^2) overflows for huge lambda or xi -> 1 (known gap)
-    if (c_ok && (strict || (std::abs(bof) + std::abs(bulk) < 1e290 && std::abs(xi) < 1 - 1e-12)))
-        FUZZ_CHECK(finite(c));
+    // (2 tau/pi + lambda xi)/sqrt(1 - xi^2) may overflow for huge lambda: refused, saying so
+    const bool c_acc =
+        accepts([&] { c = fretting::shear_complete_stick(tau, bof, xi, bulk); }, c_ok);
+    if (c_acc) FUZZ_CHECK(finite(c));
+    if (c_ok && std::abs(bof) + std::abs(bulk) < 1e290) FUZZ_CHECK(c_acc);
     FUZZ_CHECK(accepted([&] { u = fretting::shear_full_slip(tau); }) == (finite(tau) && tau != 0));
     if (finite(tau) && tau != 0) FUZZ_CHECK(u == (tau > 0 ? 1.0 : -1.0));
 }
@@ -415,8 +412,8 @@ void fuzz_contact(reader& in) {
     // the units in long double (wider exponent range): f p0 and the slip scale A f p0 a; the
     // constructor refuses a contact whose units or largest results overflow
     using ld = long double;
-    const double fp0 = static_cast<double>(ld(c.friction()) * ld(c.normal_force()) /
-                                           (2 * ld(c.half_width())));
+    const double fp0 =
+        static_cast<double>(ld(c.friction()) * ld(c.normal_force()) / (2 * ld(c.half_width())));
     const double unit = c.full_slip_amplitude();  // delta = A f p0 a (4/pi) ln(..) >= 0.88 unit
     const double sg = c.tangential_force() < 0 ? -1.0 : 1.0;
     FUZZ_CHECK(c.stick().sign == sg);

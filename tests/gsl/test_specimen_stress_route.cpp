@@ -83,9 +83,9 @@ TEST_CASE("quadrature route refuses bad input", "[crack_route][errors]") {
 
 TEST_CASE("specimen_stress_quadrature refuses a non-finite bulk_stress", "[specimen_stress]") {
     const auto zone = fretting::solve_stick_zone(0.9, -0.198);
-    for (double b : {std::numeric_limits<double>::quiet_NaN(),
-                     std::numeric_limits<double>::infinity(),
-                     -std::numeric_limits<double>::infinity()}) {
+    for (double b :
+         {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+          -std::numeric_limits<double>::infinity()}) {
         try {
             (void)fretting::gsl::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, b);
             FAIL("accepted");
