@@ -352,7 +352,8 @@ TEST_CASE("contact: units formed without spurious over/underflow, refused when n
     // A f = 3e-328 underflows, A f p0 a = 1.5e-268 does not: computed
     const double A = 3.4e-181, f = 8.7e-148, P = 1e60;
     const auto c = contact<>::from_constants(A, 0.0, P, 0.5 * f * P, 1.0, f);
-    const long double unit = static_cast<long double>(A) * f * P / 2;  // A f p0 a
+    using ld = long double;
+    const ld unit = ld(A) * ld(f) * ld(P) / 2;  // A f p0 a
     const double delta = static_cast<double>(unit * 4 / static_cast<long double>(pi) *
                                              std::log(2.0L));  // eqn (19), lambda = 0
     CHECK(c.full_slip_amplitude() == Approx(delta).epsilon(1e-14));

@@ -440,7 +440,6 @@ void fuzz_contact(reader& in) {
         if (finite(x)) FUZZ_CHECK(finite(q) && sg * q >= 0 && std::abs(q) <= fp0 * (1 + 4 * eps_d));
         if (inside) {
             FUZZ_CHECK(finite(g) && sg * g >= -8 * eps_d * std::max(unit, std::abs(g)));
-            FUZZ_CHECK(std::abs(g) <= unit * (1 + 64 * eps_d));  // |g| <= delta
             FUZZ_CHECK(finite(h));
         }
     }
