@@ -64,11 +64,20 @@ namespace detail {
 /// the same value: 0.6 rather than 0.59999999999999998.
 template <class Real>
 std::string format_real(const Real& x) {
+    // Only on the error path. From digits10 digits (so 2.1e11 prints as 210000000000) up to
+    // max_digits10; a subnormal carries fewer significant digits, so it starts from 1 digit.
     constexpr bool known = std::numeric_limits<Real>::is_specialized;
-    constexpr int shortest = known ? std::numeric_limits<Real>::digits10 : 15;
-    constexpr int longest = known ? std::numeric_limits<Real>::max_digits10 : 17;
+    constexpr int longest = known && std::numeric_limits<Real>::max_digits10 > 0
+                                ? std::numeric_limits<Real>::max_digits10
+                                : 17;
+    constexpr int normal_start = known ? std::numeric_limits<Real>::digits10 : 15;
+    bool subnormal = false;
+    if constexpr (known) {
+        const Real smallest = std::numeric_limits<Real>::min();
+        subnormal = x != Real(0) && x < smallest && -x < smallest;
+    }
     std::string text;
-    for (int digits = shortest; digits <= longest; ++digits) {
+    for (int digits = subnormal ? 1 : normal_start; digits <= longest; ++digits) {
         std::ostringstream os;
         os.precision(digits);
         os << x;

@@ -101,25 +101,51 @@ Real log1p_minus_x(const Real& x) {
     return -x * x / (two + x) + two * atanh_minus_x(x / (two + x));
 }
 
-/// (1 + t) ln((1 + t)/(1 + c)) + (1 - t) ln((1 - t)/(1 - c)) >= 0 for |t| <= 1, |c| < 1, given
-/// 1 -+ t and 1 -+ c accurately. Zero of second order at t = c (no cancellation there).
+/// t - c for |t|, |c| <= 1 given 1 -+ t and 1 -+ c accurately (t, c themselves may be the
+/// roundings of values closer to +-1, like th = tanh(gamma/2)): near +1 from the complements,
+/// (1 - c) - (1 - t), near -1 as (1 + t) - (1 + c), elsewhere directly (no cancellation there
+/// beyond Sterbenz-exact ones).
 template <class Real>
-Real edge_entropy(const Real& t, const Real& one_plus_t, const Real& one_minus_t, const Real& c,
-                  const Real& one_plus_c, const Real& one_minus_c) {
+Real difference_near_one(const Real& t, const Real& one_plus_t, const Real& one_minus_t,
+                         const Real& c, const Real& one_plus_c, const Real& one_minus_c) {
+    const Real half = Real(1) / Real(2);
+    if (t >= half && c >= half) return one_minus_c - one_minus_t;
+    if (t <= -half && c <= -half) return one_plus_t - one_plus_c;
+    return t - c;
+}
+
+/// (1 + t) ln((1 + t)/(1 + c)) + (1 - t) ln((1 - t)/(1 - c)) >= 0 for |t| <= 1, |c| < 1, given
+/// 1 -+ t, 1 -+ c and d = t - c accurately. Zero of second order at t = c (no cancellation). The
+/// relative accuracy holds also for c next to +-1 (1 -+ c ~ 1e-15): a logarithm of a quotient
+/// near 1 is taken as log1p of the small d/(1 -+ c).
+template <class Real>
+Real edge_entropy_of_difference(const Real& d, const Real& one_plus_t, const Real& one_minus_t,
+                                const Real& one_plus_c, const Real& one_minus_c) {
     using std::abs;
     using std::log;
+    using std::log1p;
     using std::min;
     const Real two(2), half = Real(1) / Real(2);
-    const Real d = t - c;
+    const Real x = d / one_plus_c, y = -d / one_minus_c;  // (1 + t)/(1 + c) = 1 + x, likewise y
     if (abs(d) <= half * min(one_plus_c, one_minus_c)) {
-        const Real x = d / one_plus_c, y = -d / one_minus_c;
         return two * d * d / (one_plus_c * one_minus_c) + one_plus_t * log1p_minus_x(x) +
                one_minus_t * log1p_minus_x(y);
     }
     Real r(0);
-    if (one_plus_t > Real(0)) r += one_plus_t * log(one_plus_t / one_plus_c);
-    if (one_minus_t > Real(0)) r += one_minus_t * log(one_minus_t / one_minus_c);
+    if (one_plus_t > Real(0))
+        r += one_plus_t * (abs(x) < half ? log1p(x) : log(one_plus_t / one_plus_c));
+    if (one_minus_t > Real(0))
+        r += one_minus_t * (abs(y) < half ? log1p(y) : log(one_minus_t / one_minus_c));
     return r;
+}
+
+/// The same with d = t - c formed here from the complements near +-1 (difference_near_one).
+template <class Real>
+Real edge_entropy(const Real& t, const Real& one_plus_t, const Real& one_minus_t, const Real& c,
+                  const Real& one_plus_c, const Real& one_minus_c) {
+    return edge_entropy_of_difference(
+        difference_near_one(t, one_plus_t, one_minus_t, c, one_plus_c, one_minus_c), one_plus_t,
+        one_minus_t, one_plus_c, one_minus_c);
 }
 
 /// ln cosh(y) = log1p(2 sinh(y/2)^2), accurate for small and large |y|.
@@ -170,8 +196,18 @@ slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
     // rounded alpha, eps would lose ~1/s-+ (docs/slip.md, "Conditioning").
     fr.xm = fr.one_plus_t * fr.one_minus_th;
     fr.xp = fr.one_plus_t * fr.one_plus_th;
-    fr.sm = fr.t - fr.th;
-    fr.sp = fr.t + fr.th;
+    // s-+ = t -+ th from the complements near +-1: th is rounded (abs. error ~DBL_EPSILON/2),
+    // while 1 -+ th keep their relative accuracy when th is next to +-1 (the edge slips of a
+    // large |lambda| depend on s-+ relatively). On the validity boundary t = |th| (the stick
+    // zone touching an edge) the exact zero of t -+ th is kept: the zone of the partial-slip
+    // forms, located by the rounded alpha and eps, is empty there too.
+    const Real sm_direct = fr.t - fr.th, sp_direct = fr.t + fr.th;
+    fr.sm = sm_direct == Real(0) ? sm_direct
+                                 : difference_near_one(fr.t, fr.one_plus_t, fr.one_minus_t, fr.th,
+                                                       fr.one_plus_th, fr.one_minus_th);
+    fr.sp = sp_direct == Real(0) ? sp_direct
+                                 : difference_near_one(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
+                                                       fr.one_minus_th, fr.one_plus_th);
     return fr;
 }
 
@@ -262,26 +298,45 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
     const Real zero(0), one(1);
     const Real m_right = one - xi, n_right = one + xi;
     if (fr.alpha == zero) {
-        // Full slip, eqns (16), (17): stick point u = 0, xi = -eps0.
-        const Real c = -fr.eps;
-        const Real g = edge_entropy(xi, n_right, m_right, c, one + c, one - c);
-        const Real d = xi + fr.eps;
-        const Real half = one / Real(2), x1 = d / (one - fr.eps), x2 = -d / (one + fr.eps);
+        // Full slip, eqns (16), (17): stick point u = 0, xi = -eps0 (eps = th at t = 1). The
+        // stored 1 -+ th, not 1 -+ eps from the rounded eps: next to |eps0| = 1 the latter lose
+        // ~DBL_EPSILON/(1 - |eps0|) in the edge slip (ln(2/(1 - eps0)) etc.).
+        const Real c = -fr.th;
+        // The stick point as represented, xi = -th: g = 0 there, as in the stick zone of the
+        // partial-slip forms (the complements below would give a residue of ~1e-32).
+        if (xi == c) return {zero, zero};
+        const Real one_plus_c = fr.one_minus_th, one_minus_c = fr.one_plus_th;
+        const Real g = edge_entropy(xi, n_right, m_right, c, one_plus_c, one_minus_c);
+        const Real d = difference_near_one(xi, n_right, m_right, c, one_plus_c, one_minus_c);
+        const Real half = one / Real(2), x1 = d / one_plus_c, x2 = -d / one_minus_c;
         using std::abs;
         using std::log;
         // log1p near the stick point; the exact 1 -+ xi near the contact edges
-        const Real l1 = abs(x1) < half ? log1p(x1) : log(n_right / (one - fr.eps));
-        const Real l2 = abs(x2) < half ? log1p(x2) : log(m_right / (one + fr.eps));
+        const Real l1 = abs(x1) < half ? log1p(x1) : log(n_right / one_plus_c);
+        const Real l2 = abs(x2) < half ? log1p(x2) : log(m_right / one_minus_c);
         const Real grad = l1 - l2;
         return {g, grad};
     }
     const Real u = xi + fr.eps;
+    // At the contact edges themselves the edge-slip closed form (edge_slip()) replaces the
+    // zone form: the latter forms u -+ alpha from the rounded eps, alpha, which next to an edge
+    // of a narrow slip zone (|eps0| -> 1) loses ~DBL_EPSILON/(zone width) relatively.
     if (u > fr.alpha) {
-        return zone_slip(fr, u, m_right, n_right, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp);
+        zone_value<Real> r =
+            zone_slip(fr, u, m_right, n_right, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp);
+        if (m_right == zero && fr.sp > zero) {
+            r.slip_pi = edge_entropy_of_difference(fr.sp, fr.one_plus_t, fr.one_minus_t,
+                                                   fr.one_minus_th, fr.one_plus_th);
+        }
+        return r;
     }
     if (u < -fr.alpha) {
         zone_value<Real> r =
             zone_slip(fr, -u, n_right, m_right, fr.xp, fr.xm, one - fr.eps, fr.sp, fr.sm);
+        if (n_right == zero && fr.sm > zero) {
+            r.slip_pi = edge_entropy_of_difference(fr.sm, fr.one_plus_t, fr.one_minus_t,
+                                                   fr.one_plus_th, fr.one_minus_th);
+        }
         r.gradient_pi = -r.gradient_pi;
         return r;
     }
@@ -336,11 +391,11 @@ template <class Real>
 edge_slips<Real> edge_slip(const stick_zone<Real>& s) {
     const auto fr = detail::make_slip_frame(s);
     const Real pi = fretting::pi<Real>();
-    const Real lead = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, fr.th,
-                                           fr.one_plus_th, fr.one_minus_th) /
+    const Real lead = detail::edge_entropy_of_difference(fr.sm, fr.one_plus_t, fr.one_minus_t,
+                                                         fr.one_plus_th, fr.one_minus_th) /
                       pi;
-    const Real trail = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
-                                            fr.one_minus_th, fr.one_plus_th) /
+    const Real trail = detail::edge_entropy_of_difference(fr.sp, fr.one_plus_t, fr.one_minus_t,
+                                                          fr.one_minus_th, fr.one_plus_th) /
                        pi;
     if (s.sign < Real(0)) return {-trail, -lead};  // mirror image
     return {lead, trail};
@@ -365,10 +420,10 @@ template <class Real>
 Real slip_ratio(const stick_zone<Real>& s) {
     const auto fr = detail::make_slip_frame(s);
     const Real two(2);
-    const Real num = detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, fr.th,
-                                          fr.one_plus_th, fr.one_minus_th) +
-                     detail::edge_entropy(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
-                                          fr.one_minus_th, fr.one_plus_th);
+    const Real num = detail::edge_entropy_of_difference(fr.sm, fr.one_plus_t, fr.one_minus_t,
+                                                        fr.one_plus_th, fr.one_minus_th) +
+                     detail::edge_entropy_of_difference(fr.sp, fr.one_plus_t, fr.one_minus_t,
+                                                        fr.one_minus_th, fr.one_plus_th);
     using std::log;
     const Real den =
         two * two * (log(two) + detail::log_cosh(fretting::pi<Real>() * s.lambda / two));
@@ -396,9 +451,14 @@ edge_slips<Real> full_slip_edge_slip(Real eps0) {
     detail::check_eps0("fretting::full_slip_edge_slip", eps0);
     using std::log;
     using std::log1p;
-    const Real two(2);
+    const Real zero(0), one(1), two(2);
     const Real pi = fretting::pi<Real>();
-    return {two / pi * (log(two) - log1p(eps0)), two / pi * (log(two) - log1p(-eps0))};
+    // ln(2/(1 + e)) = -log1p(-(1 - e)/2) for e >= 0 (1 - e exact for e >= 1/2; ln 2 - log1p(e)
+    // would cancel as e -> 1), ln 2 - log1p(e) for e < 0 (a sum of positive terms).
+    const auto ln_two_over_one_plus = [&](const Real& e) {
+        return e >= zero ? -log1p(-(one - e) / two) : log(two) - log1p(e);
+    };
+    return {two / pi * ln_two_over_one_plus(eps0), two / pi * ln_two_over_one_plus(-eps0)};
 }
 
 }  // namespace fretting

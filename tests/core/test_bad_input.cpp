@@ -1,8 +1,8 @@
 // Catalogue of bad input (docs/robustness.md), closed-form core: every public entry point, every
 // parameter, the values it refuses. Each row checks the exception type (fretting::input_error,
 // a std::domain_error) and that the message names the function, the parameter, the value and
-// the allowed range. Rows tagged [!mayfail] are known gaps (input accepted that should be
-// refused, or a non-finite/wrong result for accepted input): see docs/robustness.md, "Gaps".
+// the allowed range. The cases tagged [gap] are regressions of gaps found by the fuzzer and the
+// robustness review (all fixed): see docs/robustness.md, "Findings".
 #include "catch.hpp"
 
 #include <fretting/fretting.hpp>
@@ -664,10 +664,9 @@ TEST_CASE("bad input: fretting_crack_sif, f, c, bulk_stress", "[bad_input][crack
                 b.text, "(a finite number)");
 }
 
-// ============================================================================ known gaps (lead)
-// Each case below is accepted by the header today and gives a non-finite or wrong result (or a
-// refusal that names an inner function). They are [!mayfail] until the header owners fix them;
-// docs/robustness.md "Gaps" has the list. Remove the tag when a row passes.
+// ============================================================================ former gaps
+// Each case below was once accepted with a non-finite or wrong result (or refused under an inner
+// function's name); all are fixed and kept as regressions (docs/robustness.md, "Findings").
 
 TEST_CASE("gap: materials overflow for extreme but finite moduli", "[bad_input][gap]") {
     // A = (kappa + 1)/(4 mu) overflows to inf for a denormal modulus

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace {
 const double pi_d = fretting::pi<double>();
@@ -371,4 +372,133 @@ TEST_CASE("slip uses the stored 1 -+ eps0; a member-by-member copy without them 
     }
     CHECK(fretting::edge_slip(h).leading == fretting::edge_slip(s).leading);
     CHECK(fretting::slip_ratio(h) == fretting::slip_ratio(s));
+}
+
+namespace {
+// beta/f grid including extreme values: 1 - |eps0| down to ~1e-15 (beta/f = 11.2), and the
+// fuzzer's case beta/f = 7.9952393733108416 (1 - |eps0| = 2.5e-11).
+std::vector<double> extreme_lambdas() {
+    std::vector<double> v;
+    for (double l : {0.0, 0.1, 0.5, 1.0, 2.0, 5.0, 7.9952393733108416}) {
+        v.push_back(l);
+        if (l != 0) v.push_back(-l);
+    }
+    for (double gap : {1e-3, 1e-8, 1e-11, 1e-15}) {
+        const double l = std::log((2 - gap) / gap) / pi_d;  // 1 - |eps0| ~ gap
+        v.push_back(l);
+        v.push_back(-l);
+    }
+    return v;
+}
+std::vector<double> taus_for(double lam) {
+    const double limit = fretting::validity_limit(lam);
+    std::vector<double> t;
+    for (double r : {0.0, 1e-12, 1e-6, 1e-3, 0.1, 0.5, 0.9, 0.999999, 1.0}) {
+        const double m = std::min(1.0, limit + r * (1 - limit));
+        if (m > 0) {
+            t.push_back(m);
+            t.push_back(-m);
+        }
+    }
+    return t;
+}
+}  // namespace
+
+TEST_CASE("slip(s, -+1) equals edge_slip(s), also for extreme beta/f", "[slip][invariant]") {
+    // Both at full slip (eqn 17 vs eqns 18a, b) and in partial slip: the edge values of slip()
+    // and edge_slip() come from the same edge closed form, with t -+ th taken from 1 - |tau|
+    // and the stored 1 -+ eps0. Regression: at tau = -1, beta/f = 7.9952393733108416 slip(s, -1)
+    // was 15.990479749 (1 - eps0 from the rounded eps0), edge_slip 15.990478747 (exact).
+    long n = 0, in_rounded_stick = 0;
+    double worst_ulps = 0;
+    for (double lam : extreme_lambdas()) {
+        for (double tau : taus_for(lam)) {
+            const auto s = fretting::solve_stick_zone(tau, lam);
+            const auto e = fretting::edge_slip(s);
+            const double gl = fretting::slip(s, -1.0), gt = fretting::slip(s, 1.0);
+            const double ul = std::fabs(gl - e.leading) / (eps_d * std::fabs(e.leading));
+            const double ut = std::fabs(gt - e.trailing) / (eps_d * std::fabs(e.trailing));
+            INFO("tau = " << tau << ", beta/f = " << lam << ": leading " << gl << " vs "
+                          << e.leading << " (" << ul << " ulps), trailing " << gt << " vs "
+                          << e.trailing << " (" << ut << " ulps)");
+            // Where the rounded stick zone reaches the edge (the slip zone is narrower than the
+            // rounding of its ends: tau = 1e-12 at beta/f = 0, |tau| a hair above the validity
+            // limit) slip() is 0 like the shear's stick zone, and the exact edge slip is below
+            // the rounding level (8 DBL_EPSILON max(1, edge-slip sum), as in test_properties).
+            const double rounding =
+                8 * eps_d * std::max(1.0, std::fabs(e.leading) + std::fabs(e.trailing));
+            if (gl == 0 && e.leading != 0) {
+                ++in_rounded_stick;
+                CHECK(s.lower() <= -1);
+                CHECK(std::fabs(e.leading) <= rounding);
+            } else if (e.leading == 0) {
+                CHECK(gl == 0);
+            } else {
+                CHECK(ul <= 4);
+                worst_ulps = std::max(worst_ulps, ul);
+            }
+            if (gt == 0 && e.trailing != 0) {
+                ++in_rounded_stick;
+                CHECK(s.upper() >= 1);
+                CHECK(std::fabs(e.trailing) <= rounding);
+            } else if (e.trailing == 0) {
+                CHECK(gt == 0);
+            } else {
+                CHECK(ut <= 4);
+                worst_ulps = std::max(worst_ulps, ut);
+            }
+            ++n;
+        }
+    }
+    INFO("cases: " << n << ", worst " << worst_ulps
+                   << " ulps; edges inside the rounded stick zone: " << in_rounded_stick);
+    CHECK(n > 100);
+}
+
+TEST_CASE("Full slip at beta/f = 7.9952393733108416: slip, edge slips and delta agree",
+          "[slip][full_slip][regression]") {
+    const double lam = 7.9952393733108416;
+    const double delta = fretting::full_slip_amplitude(lam);
+    for (double l : {lam, -lam}) {
+        for (double tau : {1.0, -1.0}) {
+            const auto s = fretting::solve_stick_zone(tau, l);
+            const auto e = fretting::edge_slip(s);
+            INFO("tau = " << tau << ", beta/f = " << l);
+            // the far edge carries the slip: 15.990478746629542 (cpp_bin_float_50)
+            const double far = std::max(std::fabs(e.leading), std::fabs(e.trailing));
+            CHECK(rel(far, 15.990478746629542) < 1e-14);
+            CHECK(rel(std::fabs(e.leading) + std::fabs(e.trailing), delta) < 1e-14);
+            CHECK(rel(fretting::slip(s, -1.0), e.leading) < 4 * eps_d);
+            CHECK(rel(fretting::slip(s, 1.0), e.trailing) < 4 * eps_d);
+        }
+    }
+}
+
+TEST_CASE("Partial slip: |g(xi)| <= |g(-1) + g(+1)| across the contact", "[slip][invariant]") {
+    // g is monotone in each slip zone (0 at the stick-zone end, the edge slip at the contact
+    // edge), so |g| is bounded by the larger edge slip and hence by the sum.
+    long n = 0, bad = 0;
+    for (double lam : extreme_lambdas()) {
+        for (double tau : taus_for(lam)) {
+            const auto s = fretting::solve_stick_zone(tau, lam);
+            if (s.kind() != fretting::regime::partial_slip) continue;
+            const auto e = fretting::edge_slip(s);
+            const double bound = std::fabs(e.leading + e.trailing);
+            for (int i = 0; i <= 200; ++i) {
+                const double xi = std::min(1.0, -1 + i / 100.0);
+                for (double x : {xi, std::nextafter(xi, 0.0)}) {
+                    const double g = fretting::slip(s, x);
+                    ++n;
+                    if (!(std::fabs(g) <= bound)) {
+                        ++bad;
+                        INFO("tau = " << tau << ", beta/f = " << lam << ", xi = " << x
+                                      << ": g = " << g << ", g(-1) + g(+1) = " << bound);
+                        CHECK(std::fabs(g) <= bound);
+                    }
+                }
+            }
+        }
+    }
+    INFO("points: " << n);
+    CHECK(bad == 0);
 }

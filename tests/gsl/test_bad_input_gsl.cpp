@@ -1,6 +1,6 @@
 // Catalogue of bad input (docs/robustness.md), GSL part: the adapter (input_error for bad
 // arguments, gsl_error for GSL failures and non-finite callables, the callable's own exception),
-// the paper's numerical routes, the inverse problems. Rows tagged [!mayfail] are known gaps.
+// the paper's numerical routes, the inverse problems. Cases tagged [gap] are regressions of fixed gaps.
 #include "catch.hpp"
 
 #include <fretting/gsl/adapter.hpp>

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
 namespace {
@@ -87,4 +88,110 @@ TEST_CASE("Slip along the contact against cpp_bin_float_50", "[slip][mp]") {
         }
     }
     std::printf("vs cpp_bin_float_50: slip max rel error (conditioning removed) %.3g\n", worst);
+}
+
+TEST_CASE("Full slip with |eps0| next to 1 against cpp_bin_float_50", "[slip][mp][full_slip]") {
+    // 1 - |eps0| = 1e-3 ... 1e-15 (beta/f up to 11.2): eqns (16)-(19) through the stick zone's
+    // stored 1 -+ eps0 and, for the eps0-taking functions, exact for the given double eps0.
+    // Before the fix the slip at the far edge (ln(2/(1 - eps0)) from the rounded eps0) was off by
+    // ~DBL_EPSILON/(1 - |eps0|) (6e-8 at 2.5e-11) and the near-edge slip (ln of a quotient next
+    // to 1) by up to 1e-5. What is left is the conditioning of 1 - eps0 = 2/(1 + exp(pi lambda))
+    // in the rounding of pi lambda (~|pi lambda| ulps).
+    const double pi_d = fretting::pi<double>();
+    const double ulp = std::numeric_limits<double>::epsilon();
+    double worst_edge = 0, worst_g = 0, worst_eps0_form = 0;
+    for (double gap : {1e-3, 1e-8, 1e-11, 1e-15}) {
+        for (double sl : {1.0, -1.0}) {
+            const double lam = sl * std::log((2 - gap) / gap) / pi_d;  // 1 - |eps0| ~ gap
+            const double e0 = fretting::full_slip_eccentricity(lam);
+            REQUIRE(1 - std::fabs(e0) > 0);
+            // delta, eqn (19)
+            const double ed =
+                rel(fretting::full_slip_amplitude(lam), fretting::full_slip_amplitude(mp(lam)));
+            INFO("1 - |eps0| = " << gap << ", beta/f = " << lam << ": delta " << ed / ulp
+                                 << " ulps");
+            CHECK(ed < 1e-14);
+            // full_slip_edge_slip, full_slip_slip: against the same double eps0 in 50 digits
+            const auto fe = fretting::full_slip_edge_slip(e0);
+            const auto fm = fretting::full_slip_edge_slip(mp(e0));
+            const double fel = rel(fe.leading, fm.leading), fet = rel(fe.trailing, fm.trailing);
+            INFO("full_slip_edge_slip: " << fel / ulp << ", " << fet / ulp << " ulps");
+            CHECK(fel < 1e-13);
+            CHECK(fet < 1e-13);
+            worst_eps0_form = std::max({worst_eps0_form, fel, fet});
+            for (double xi : {-1.0, -0.9999999, -0.5, 0.0, 0.5, 0.9999999, 1.0}) {
+                const double r =
+                    rel(fretting::full_slip_slip(e0, xi), fretting::full_slip_slip(mp(e0), mp(xi)));
+                INFO("full_slip_slip at xi = " << xi << ": " << r / ulp << " ulps");
+                CHECK(r < 1e-13);
+                worst_eps0_form = std::max(worst_eps0_form, r);
+            }
+            for (double tau : {1.0, -1.0}) {
+                const auto sd = fretting::solve_stick_zone(tau, lam);
+                const auto sm = fretting::solve_stick_zone(mp(tau), mp(lam));
+                const auto e = fretting::edge_slip(sd);
+                const auto em = fretting::edge_slip(sm);
+                const double el = rel(e.leading, em.leading), et = rel(e.trailing, em.trailing);
+                const double sl1 = rel(fretting::slip(sd, -1.0), em.leading);
+                const double st1 = rel(fretting::slip(sd, 1.0), em.trailing);
+                INFO("tau = " << tau << ": edge_slip " << el / ulp << ", " << et / ulp
+                              << " ulps; slip(-+1) " << sl1 / ulp << ", " << st1 / ulp << " ulps");
+                CHECK(el < 1e-13);
+                CHECK(et < 1e-13);
+                CHECK(sl1 < 1e-13);
+                CHECK(st1 < 1e-13);
+                CHECK(fretting::slip_ratio(sd) == 1.0);
+                worst_edge = std::max({worst_edge, el, et, sl1, st1});
+                // g across the contact, also inside the narrow slip zone between the stick
+                // point xi = -eps (pad frame) and the near edge, at half its width
+                const double half_zone = 0.5 * (1 - std::fabs(e0));
+                for (double xi : {-1.0, -0.9999999, -0.5, 0.0, 0.5, 0.9999999, 1.0,
+                                  -sd.eps - half_zone, -sd.eps + half_zone}) {
+                    if (!(std::fabs(xi) <= 1)) continue;
+                    const mp gm = fretting::slip(sm, mp(xi));
+                    if (gm == 0) continue;
+                    const double r = rel(fretting::slip(sd, xi), gm);
+                    INFO("g at xi = " << xi << ": " << r / ulp << " ulps");
+                    CHECK(r < 1e-13);
+                    worst_g = std::max(worst_g, r);
+                }
+            }
+        }
+    }
+    std::printf(
+        "|eps0| -> 1 vs cpp_bin_float_50: edge slips %.1f ulps, g %.1f ulps, eps0 forms "
+        "%.1f ulps\n",
+        worst_edge / ulp, worst_g / ulp, worst_eps0_form / ulp);
+}
+
+TEST_CASE("Partial slip with |eps0| next to 1: edge slips against cpp_bin_float_50", "[slip][mp]") {
+    // |tau| between |eps0| and 1 at 1 - |eps0| = 1e-3 ... 1e-15: the edge slips (and slip() at
+    // the edges) from s-+ = t -+ th formed from 1 - t and the stored 1 -+ eps0.
+    const double pi_d = fretting::pi<double>();
+    const double ulp = std::numeric_limits<double>::epsilon();
+    for (double gap : {1e-3, 1e-8, 1e-11, 1e-15}) {
+        for (double sl : {1.0, -1.0}) {
+            const double lam = sl * std::log((2 - gap) / gap) / pi_d;
+            for (double sg : {1.0, -1.0}) {
+                const double tau = sg * (1 - gap / 4);
+                const auto sd = fretting::solve_stick_zone(tau, lam);
+                const auto sm = fretting::solve_stick_zone(mp(tau), mp(lam));
+                const auto e = fretting::edge_slip(sd);
+                const auto em = fretting::edge_slip(sm);
+                const double el = rel(e.leading, em.leading), et = rel(e.trailing, em.trailing);
+                const double sl1 = rel(fretting::slip(sd, -1.0), em.leading);
+                const double st1 = rel(fretting::slip(sd, 1.0), em.trailing);
+                const double dr = rel(fretting::slip_ratio(sd), fretting::slip_ratio(sm));
+                INFO("1 - |eps0| = " << gap << ", beta/f = " << lam << ", tau = " << tau
+                                     << ": edge_slip " << el / ulp << ", " << et / ulp
+                                     << " ulps; slip(-+1) " << sl1 / ulp << ", " << st1 / ulp
+                                     << " ulps; Delta " << dr / ulp << " ulps");
+                CHECK(el < 1e-13);
+                CHECK(et < 1e-13);
+                CHECK(sl1 < 1e-13);
+                CHECK(st1 < 1e-13);
+                CHECK(dr < 1e-13);
+            }
+        }
+    }
 }
