@@ -206,11 +206,11 @@ TEST_CASE("consistency_residual is accurate for a stick zone touching an edge",
           "[stick_zone][consistency][regression]") {
     // alpha + eps = 1 - 2^-53 exactly in the reals: 1 - eps - alpha = 2^-53 (rounded: 0)
     const double eps = 0.25, alpha = std::nextafter(0.75, 0.0);
-    const long double gap = (1.0L - eps) - alpha;  // exact in the 64-bit long double
+    const long double el = static_cast<long double>(eps), al = static_cast<long double>(alpha);
+    const long double gap = (1.0L - el) - al;  // exact in the 64-bit long double
     if (std::numeric_limits<long double>::digits >= 64) {
-        const long double xm = (1.0L - eps) + std::sqrt(gap * ((1.0L - eps) + alpha));
-        const long double xp =
-            (1.0L + eps) + std::sqrt(((1.0L + eps) - alpha) * ((1.0L + eps) + alpha));
+        const long double xm = (1.0L - el) + std::sqrt(gap * ((1.0L - el) + al));
+        const long double xp = (1.0L + el) + std::sqrt(((1.0L + el) - al) * ((1.0L + el) + al));
         const double ref = static_cast<double>(std::log(xp / xm)) - pi_d * 0.3;
         CHECK(std::fabs(fretting::consistency_residual(alpha, eps, 0.3) - ref) <= 4 * eps_d);
     }

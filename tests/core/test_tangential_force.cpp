@@ -104,13 +104,15 @@ TEST_CASE("tangential_force_coefficient is accurate for the given alpha, eps at 
     const double a1 = std::nextafter(0.75, 0.0);
     for (const pair p : {pair{0.7, 0.3}, pair{a1, 0.25}, pair{a1, -0.25}, pair{0.7, -0.3},
                          pair{0.1, 0.9 - 1e-17}, pair{0.4, 0.6 - 2e-16}}) {
-        const long double a = p.alpha, e = p.eps;
+        const long double a = static_cast<long double>(p.alpha),
+                          e = static_cast<long double>(p.eps);
         const long double gm = (1.0L - e) - a, gp = (1.0L + e) - a;  // exact
         const long double ref = (std::sqrt(std::fmax(gm, 0.0L) * ((1.0L - e) + a)) +
                                  std::sqrt(std::fmax(gp, 0.0L) * ((1.0L + e) + a))) /
                                 2;
         const double v = fretting::tangential_force_coefficient(p.alpha, p.eps);
         INFO("alpha = " << p.alpha << ", eps = " << p.eps);
-        CHECK(std::fabs(static_cast<long double>(v) - ref) <= 2 * eps_d * ref);
+        CHECK(std::fabs(static_cast<long double>(v) - ref) <=
+              2 * static_cast<long double>(eps_d) * ref);
     }
 }
