@@ -26,6 +26,7 @@
 #define FRETTING_SLIP_HPP
 
 #include <fretting/constants.hpp>
+#include <fretting/detail/functions.hpp>
 #include <fretting/error.hpp>
 #include <fretting/stick_zone.hpp>
 
@@ -146,15 +147,6 @@ Real edge_entropy(const Real& t, const Real& one_plus_t, const Real& one_minus_t
     return edge_entropy_of_difference(
         difference_near_one(t, one_plus_t, one_minus_t, c, one_plus_c, one_minus_c), one_plus_t,
         one_minus_t, one_plus_c, one_minus_c);
-}
-
-/// ln cosh(y) = log1p(2 sinh(y/2)^2), accurate for small and large |y|.
-template <class Real>
-Real log_cosh(const Real& y) {
-    using std::log1p;
-    using std::sinh;
-    const Real sh = sinh(y / Real(2));
-    return log1p(Real(2) * sh * sh);
 }
 
 /// Quantities of the positive problem shared by the slip evaluators.
@@ -344,13 +336,6 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
 }
 
 template <class Real>
-void check_xi(const char* function, const Real& xi) {
-    using std::abs;
-    require(is_finite(xi) && abs(xi) <= Real(1), function, "xi", xi, "-1 <= xi <= 1",
-            "pad-centred position x/a inside the contact");
-}
-
-template <class Real>
 void check_eps0(const char* function, const Real& eps0) {
     using std::abs;
     require(is_finite(eps0) && abs(eps0) < Real(1), function, "eps0", eps0, "-1 < eps0 < 1",
@@ -364,7 +349,7 @@ void check_eps0(const char* function, const Real& eps0) {
 /// Signed like the slip: for Q > 0 negative in the leading zone, positive in the trailing one.
 template <class Real>
 Real slip_gradient(const stick_zone<Real>& s, Real xi) {
-    detail::check_xi("fretting::slip_gradient", xi);
+    detail::check_pad_position("fretting::slip_gradient", xi);
     const auto fr = detail::make_slip_frame(s);
     const detail::zone_value<Real> r = detail::positive_slip(fr, s.sign * xi);
     // g(xi) = sign g+(sign xi): dg/dxi = g+'(sign xi).
@@ -376,7 +361,7 @@ Real slip_gradient(const stick_zone<Real>& s, Real xi) {
 /// slip eqn (17).
 template <class Real>
 Real slip(const stick_zone<Real>& s, Real xi) {
-    detail::check_xi("fretting::slip", xi);
+    detail::check_pad_position("fretting::slip", xi);
     const auto fr = detail::make_slip_frame(s);
     const detail::zone_value<Real> r = detail::positive_slip(fr, s.sign * xi);
     return s.sign * r.slip_pi / fretting::pi<Real>();
@@ -438,7 +423,7 @@ template <class Real>
 Real full_slip_slip(Real eps0, Real xi) {
     constexpr const char* fn = "fretting::full_slip_slip";
     detail::check_eps0(fn, eps0);
-    detail::check_xi(fn, xi);
+    detail::check_pad_position(fn, xi);
     const Real one(1);
     return detail::edge_entropy(xi, one + xi, one - xi, -eps0, one - eps0, one + eps0) /
            fretting::pi<Real>();

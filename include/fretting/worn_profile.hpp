@@ -29,6 +29,7 @@
 #define FRETTING_WORN_PROFILE_HPP
 
 #include <fretting/constants.hpp>
+#include <fretting/detail/functions.hpp>
 #include <fretting/error.hpp>
 
 #include <cmath>
@@ -50,13 +51,6 @@ void check_beta_f(const char* function, const Real& beta_f) {
             "a finite number (beta_f = beta * f * sign(q))");
 }
 
-template <class Real>
-void check_xi_closed(const char* function, const Real& xi) {
-    using std::abs;
-    require(is_finite(xi) && abs(xi) <= Real(1), function, "xi", xi, "-1 <= xi <= 1",
-            "xi = x/a is pad-centred: the contact is |x| <= a");
-}
-
 /// L(t) = (1 + t) ln(1 + t) + (1 - t) ln(1 - t) for |t| <= 1 (even in t), without the
 /// cancellation of the two terms near t = 0 (L ~ t^2) and without log(0) at |t| = 1.
 template <class Real>
@@ -73,19 +67,6 @@ Real worn_log_part(const Real& xi) {
     return two * log(two);                                                // t = 1: 0 ln 0 = 0
 }
 
-/// ln cosh(u) without overflow: |u| + log1p(exp(-2|u|)) - ln 2.
-template <class Real>
-Real worn_log_cosh(const Real& u) {
-    using std::abs;
-    using std::cosh;
-    using std::exp;
-    using std::log;
-    using std::log1p;
-    const Real v = abs(u);
-    if (v < Real(1)) return log(cosh(v));
-    return v + log1p(exp(-Real(2) * v)) - log(Real(2));
-}
-
 }  // namespace detail
 
 /// Eqn (3), derived from eqn (1a): the worn profile h/(A p0 a) at the pad-centred xi = x/a,
@@ -96,7 +77,7 @@ Real worn_log_cosh(const Real& u) {
 template <class Real>
 Real worn_profile(Real xi, Real beta_f) {
     constexpr const char* fn = "fretting::worn_profile";
-    detail::check_xi_closed(fn, xi);
+    detail::check_pad_position(fn, xi);
     detail::check_beta_f(fn, beta_f);
     return detail::worn_log_part(xi) / fretting::pi<Real>() - beta_f * xi;
 }
@@ -136,7 +117,7 @@ Real worn_profile_minimum(Real beta_f) {
     const Real pi = fretting::pi<Real>();
     const Real b = abs(beta_f);
     if (b < Real(1))  // pi b/2 < pi/2: no overflow
-        return -Real(2) / pi * detail::worn_log_cosh(pi * b / Real(2));
+        return -Real(2) / pi * detail::log_cosh(pi * b / Real(2));
     // (2/pi) ln cosh(pi b/2) = b + (2/pi) [log1p(exp(-pi b)) - ln 2], without forming pi b/2
     // (which overflows for b > max/(pi/2)); exp(-inf) = 0 is right if pi b overflows.
     return -(b + Real(2) / pi * (log1p(exp(-(pi * b))) - log(Real(2))));

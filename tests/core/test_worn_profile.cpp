@@ -180,7 +180,7 @@ TEST_CASE("bad input is refused with the parameter named", "[worn_profile]") {
     } catch (const fretting::input_error& e) {
         CHECK(std::string(e.what()) ==
               "fretting::worn_profile: xi = 1.5 is outside the allowed range -1 <= xi <= 1 "
-              "(xi = x/a is pad-centred: the contact is |x| <= a)");
+              "(pad-centred position x/a inside the contact)");
     }
 }
 
