@@ -6,8 +6,10 @@
 
 int main() {
     // int_0^1 x^(-1/2) ln x dx = -4
-    const auto r = fretting::gsl::qags([](double x) { return std::log(x) / std::sqrt(x); }, 0.0, 1.0);
-    std::printf("qags: %.15f (error estimate %.1e, %zu evaluations)\n", r.value, r.abserr, r.evaluations);
+    const auto r =
+        fretting::gsl::qags([](double x) { return std::log(x) / std::sqrt(x); }, 0.0, 1.0);
+    std::printf("qags: %.15f (error estimate %.1e, %zu evaluations)\n", r.value, r.abserr,
+                r.evaluations);
     bool threw = false;
     try {
         (void)fretting::gsl::brent([](double x) { return x * x + 1.0; }, -1.0, 1.0, 0.0, 1e-12);

@@ -628,8 +628,8 @@ TEST_CASE("bad input: specimen_stress and surface_stress_xx, f and bulk_stress",
     for (const bad& b : nonfinite) {
         REFUSES(fretting::specimen_stress(zone, 0.6, 0.0, 0.5, b.value),
                 "fretting::specimen_stress", "bulk_stress", b.text, "(a finite number)");
-        REFUSES(fretting::surface_stress_xx(zone, 0.6, 0.0, b.value),
-                "fretting::surface_stress_xx", "bulk_stress", b.text, "(a finite number)");
+        REFUSES(fretting::surface_stress_xx(zone, 0.6, 0.0, b.value), "fretting::surface_stress_xx",
+                "bulk_stress", b.text, "(a finite number)");
         REFUSES(fretting::surface_stress_xx(zone, 0.6, b.value), "fretting::surface_stress_xx",
                 "xi", b.text, "a finite number");
     }
@@ -718,9 +718,8 @@ TEST_CASE("gap: contact::shear is NaN when f p0 overflows", "[bad_input][gap]") 
     // P = 1e299 N/m, a = 1 nm, f = 10: f P and P/(2a) are finite, f p0 = 5e308 is not;
     // Q = 0, beta = 0: q = f p0 * 0 = NaN at the centre (inf elsewhere)
     // (the constructor refuses: built inside the check)
-    REFUSES_OR_FINITE(
-        contact<>::from_constants(1e-11, 0.0, 1e299, 0.0, 1e-9, 10.0).shear(0.0),
-        "fretting::contact", is_finite);
+    REFUSES_OR_FINITE(contact<>::from_constants(1e-11, 0.0, 1e299, 0.0, 1e-9, 10.0).shear(0.0),
+                      "fretting::contact", is_finite);
     // A f p0 a overflows: slip and worn profile are inf for A = 1e300 1/Pa
     const auto d = [] {
         return contact<>::from_constants(1e300, -0.11, 1e9, 0.9 * 0.555e9, 1.0, 0.555);
@@ -749,8 +748,7 @@ TEST_CASE("gap: consistency_residual is NaN for |eps| = 1 and a huge beta_over_f
                       "fretting::consistency_residual", [](double v) { return !std::isnan(v); });
 }
 
-TEST_CASE("gap: worn profile results overflow for |beta_f| > DBL_MAX / 2",
-          "[bad_input][gap]") {
+TEST_CASE("gap: worn profile results overflow for |beta_f| > DBL_MAX / 2", "[bad_input][gap]") {
     REFUSES_OR_FINITE(fretting::worn_scar_depth(1e308), "fretting::worn_scar_depth", is_finite);
     REFUSES_OR_FINITE(fretting::worn_profile_minimum(1e308), "fretting::worn_profile_minimum",
                       is_finite);

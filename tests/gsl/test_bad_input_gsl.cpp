@@ -1,6 +1,7 @@
 // Catalogue of bad input (docs/robustness.md), GSL part: the adapter (input_error for bad
 // arguments, gsl_error for GSL failures and non-finite callables, the callable's own exception),
-// the paper's numerical routes, the inverse problems. Cases tagged [gap] are regressions of fixed gaps.
+// the paper's numerical routes, the inverse problems. Cases tagged [gap] are regressions of fixed
+// gaps.
 #include "catch.hpp"
 
 #include <fretting/gsl/adapter.hpp>
@@ -510,8 +511,7 @@ TEST_CASE("gap: route helpers do not validate alpha, eps, lambda", "[bad_input][
     REFUSES_GAP(fg::alpha_max_route(1000.0), "fretting::gsl::alpha_max_route");
 }
 
-TEST_CASE("gap: specimen_stress_quadrature accepts a non-finite bulk_stress",
-          "[bad_input][gap]") {
+TEST_CASE("gap: specimen_stress_quadrature accepts a non-finite bulk_stress", "[bad_input][gap]") {
     REFUSES_GAP(fg::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, nan_v).value.xx,
                 "fretting::gsl::specimen_stress_quadrature");
     REFUSES_GAP(fg::specimen_stress_quadrature(zone, 0.6, 0.0, 0.5, inf_v).value.xx,
