@@ -4,6 +4,7 @@
 // the allowed range. The cases tagged [gap] are regressions of gaps found by the fuzzer and the
 // robustness review (all fixed): see docs/robustness.md, "Findings".
 #include "catch.hpp"
+#include "refusal.hpp"
 
 #include <fretting/fretting.hpp>
 
@@ -18,58 +19,11 @@
 
 namespace {
 
-const double nan_v = std::numeric_limits<double>::quiet_NaN();
-const double inf_v = std::numeric_limits<double>::infinity();
-
-/// A refused value and its text in the message (the library prints the shortest exact form).
-struct bad {
-    double value;
-    const char* text;
-};
-
-const std::vector<bad> nonfinite = {{nan_v, "nan"}, {inf_v, "inf"}, {-inf_v, "-inf"}};
-
-std::vector<bad> with_nonfinite(std::vector<bad> values) {
-    values.insert(values.end(), nonfinite.begin(), nonfinite.end());
-    return values;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-/// Runs `call` and checks that it throws fretting::input_error with this function, parameter,
-/// value text, and an allowed range containing `allowed`; that what() reads
-/// "function: parameter = value is outside the allowed range ALLOWED..." and that the
-/// exception is a std::domain_error.
-template <class F>
-void refuses(F&& call, const char* expression, const std::string& function,
-             const std::string& parameter, const std::string& value, const std::string& allowed) {
-    INFO("call: " << expression << "  [expected " << function << ": " << parameter << " = " << value
-                  << "]");
-    static_assert(std::is_base_of<std::domain_error, fretting::input_error>::value,
-                  "input_error is a std::domain_error");
-    try {
-        call();
-        FAIL_CHECK("accepted: no exception thrown");
-    } catch (const fretting::input_error& e) {
-        const std::string what = e.what();
-        INFO("what(): " << what);
-        CHECK(e.function() == function);
-        CHECK(e.parameter() == parameter);
-        CHECK(e.value() == value);
-        CHECK(contains(e.allowed(), allowed));
-        CHECK(what.rfind(
-                  function + ": " + parameter + " = " + value + " is outside the allowed range ",
-                  0) == 0);
-        CHECK(contains(what, allowed));
-    } catch (const std::exception& e) {
-        FAIL_CHECK("wrong exception type, what(): " << e.what());
-    }
-}
-
-#define REFUSES(expr, function, parameter, value, allowed) \
-    refuses([&] { (void)(expr); }, #expr, function, parameter, value, allowed)
+using refusal::bad;
+using refusal::contains;
+using refusal::inf_v;
+using refusal::nan_v;
+using refusal::with_nonfinite;
 
 /// For the known gaps: the call must either refuse with input_error (naming `function`) or
 /// return a finite value (checked by `ok`).
@@ -191,7 +145,7 @@ TEST_CASE("bad input: compliance_A_rigid_pad and dundurs_beta_rigid_pad, specime
 // =============================================================================== stick_zone.hpp
 
 TEST_CASE("bad input: solve_stick_zone, tau not finite or |tau| > 1", "[bad_input][stick_zone]") {
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fretting::solve_stick_zone(b.value, -0.198), "fretting::solve_stick_zone", "tau",
                 b.text, "(a finite number)");
     for (const bad& b : std::vector<bad>{{1.0000000000000002, "1.0000000000000002"},
@@ -228,7 +182,7 @@ TEST_CASE(
     "bad input: solve_stick_zone, validity_limit, full_slip_eccentricity, "
     "full_slip_amplitude: beta_over_f and bulk_term",
     "[bad_input][stick_zone]") {
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::solve_stick_zone(1.0, b.value), "fretting::solve_stick_zone",
                 "beta_over_f", b.text, "(a finite number)");
         REFUSES(fretting::solve_stick_zone(1.0, 0.0, b.value), "fretting::solve_stick_zone",
@@ -276,7 +230,7 @@ TEST_CASE("bad input: consistency_residual, alpha, eps, beta_over_f, bulk_term, 
     for (const bad& b : with_nonfinite({{0.6, "0.6"}, {-0.6, "-0.6"}, {0.51, "0.51"}}))
         REFUSES(fretting::consistency_residual(0.5, b.value, 0.1), fn, "eps", b.text,
                 "|eps| <= 1 - alpha");
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::consistency_residual(0.5, 0.1, b.value), fn, "beta_over_f", b.text,
                 "(a finite number)");
         REFUSES(fretting::consistency_residual(0.5, 0.1, 0.1, b.value), fn, "bulk_term", b.text,
@@ -312,7 +266,7 @@ TEST_CASE("bad input: tangential_force_similar and tangential_force_cylinder, al
 }
 
 TEST_CASE("bad input: stick_zone_similar, tau", "[bad_input][tangential_force]") {
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fretting::stick_zone_similar(b.value), "fretting::stick_zone_similar", "tau",
                 b.text, "(a finite number)");
     for (const bad& b :
@@ -364,7 +318,7 @@ TEST_CASE("bad input: shear_complete_stick, tau, beta_over_f, xi, bulk_term",
         REFUSES(fretting::shear_complete_stick(b.value, 0.1, 0.0, 0.0), fn, "tau", b.text,
                 "-1 <= tau <= 1");
     }
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::shear_complete_stick(0.5, b.value, 0.0), fn, "beta_over_f", b.text,
                 "(a finite number)");
         REFUSES(fretting::shear_complete_stick(0.5, 0.1, 0.0, b.value), fn, "bulk_term", b.text,
@@ -410,7 +364,7 @@ TEST_CASE("bad input: worn_profile and worn_profile_slope, xi", "[bad_input][wor
 
 TEST_CASE("bad input: worn profile functions, beta_f not finite", "[bad_input][worn_profile]") {
     const std::string range = "a finite number";
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::worn_profile(0.5, b.value), "fretting::worn_profile", "beta_f", b.text,
                 range);
         REFUSES(fretting::worn_profile_slope(0.5, b.value), "fretting::worn_profile_slope",
@@ -487,7 +441,7 @@ TEST_CASE("bad input: contact, P, a, f not positive and finite", "[bad_input][co
 TEST_CASE("bad input: contact, Q not finite, |Q| > f P, |Q| below the validity limit",
           "[bad_input][contact]") {
     const char* fn = "fretting::contact";
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(contact<>(steel, alu, strain, P0, b.value, a0, f0), fn, "Q", b.text,
                 "(a finite number)");
     // f P = 76200 N/m
@@ -506,7 +460,7 @@ TEST_CASE("bad input: contact, f too small for the dissimilarity; bulk_strain",
     // beta/f = -1167: tanh(pi |beta/f| / 2) == 1
     REFUSES(contact<>(steel, alu, strain, P0, 5.0, a0, 1e-4), fn, "f", "0.0001",
             "tanh(pi |beta/f| / 2) < 1 in this precision (beta = ");
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(contact<>(steel, alu, strain, P0, Q0, a0, f0, b.value), fn, "bulk_strain", b.text,
                 "(a finite number)");
     for (const bad& b : std::vector<bad>{{1e300, "1e+300"}, {-0.5, "-0.5"}})
@@ -516,7 +470,7 @@ TEST_CASE("bad input: contact, f too small for the dissimilarity; bulk_strain",
 
 TEST_CASE("bad input: contact members shear, slip, worn_profile: x", "[bad_input][contact]") {
     const contact<> c(steel, alu, strain, P0, Q0, a0, f0);
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(c.shear(b.value), "fretting::contact::shear", "x", b.text, "(a finite number)");
     CHECK(c.shear(2 * a0) == 0.0);  // outside the contact: no traction (documented, not refused)
     for (const bad& b : with_nonfinite({{1e-3, "0.001"}, {-0.64e-3, "-0.00064"}})) {
@@ -583,7 +537,7 @@ TEST_CASE("bad input: specimen stresses, xi, y and the surface edges",
     const char* fu = "fretting::specimen_stress_uniform_shear";
     const char* fs = "fretting::specimen_stress_shear";
     const char* ft = "fretting::specimen_stress";
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::specimen_stress_pressure(b.value, 0.5), fp, "xi", b.text,
                 "a finite number");
         REFUSES(fretting::specimen_stress_uniform_shear(b.value, 0.5), fu, "xi", b.text,
@@ -625,7 +579,7 @@ TEST_CASE("bad input: specimen_stress and surface_stress_xx, f and bulk_stress",
         REFUSES(fretting::surface_stress_xx(zone, b.value, 0.0), "fretting::surface_stress_xx", "f",
                 b.text, "0 < f < infinity");
     }
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fretting::specimen_stress(zone, 0.6, 0.0, 0.5, b.value),
                 "fretting::specimen_stress", "bulk_stress", b.text, "(a finite number)");
         REFUSES(fretting::surface_stress_xx(zone, 0.6, 0.0, b.value), "fretting::surface_stress_xx",
@@ -659,7 +613,7 @@ TEST_CASE("bad input: fretting_crack_sif, f, c, bulk_stress", "[bad_input][crack
         REFUSES(fretting::fretting_crack_sif<16>(zone, 0.6, b.value), fn, "c", b.text,
                 "0 < c < infinity");
     }
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fretting::fretting_crack_sif<16>(rule, zone, 0.6, 0.1, b.value), fn, "bulk_stress",
                 b.text, "(a finite number)");
 }

@@ -3,6 +3,7 @@
 // the paper's numerical routes, the inverse problems. Cases tagged [gap] are regressions of fixed
 // gaps.
 #include "catch.hpp"
+#include "refusal.hpp"
 
 #include <fretting/gsl/adapter.hpp>
 #include <fretting/gsl/crack_route.hpp>
@@ -23,46 +24,11 @@ namespace fg = fretting::gsl;
 
 namespace {
 
-const double nan_v = std::numeric_limits<double>::quiet_NaN();
-const double inf_v = std::numeric_limits<double>::infinity();
-
-struct bad {
-    double value;
-    const char* text;
-};
-const std::vector<bad> nonfinite = {{nan_v, "nan"}, {inf_v, "inf"}, {-inf_v, "-inf"}};
-std::vector<bad> with_nonfinite(std::vector<bad> values) {
-    values.insert(values.end(), nonfinite.begin(), nonfinite.end());
-    return values;
-}
-bool contains(const std::string& text, const std::string& part) {
-    return text.find(part) != std::string::npos;
-}
-
-template <class F>
-void refuses(F&& call, const char* expression, const std::string& function,
-             const std::string& parameter, const std::string& value, const std::string& allowed) {
-    INFO("call: " << expression << "  [expected " << function << ": " << parameter << " = " << value
-                  << "]");
-    try {
-        call();
-        FAIL_CHECK("accepted: no exception thrown");
-    } catch (const fretting::input_error& e) {
-        const std::string what = e.what();
-        INFO("what(): " << what);
-        CHECK(e.function() == function);
-        CHECK(e.parameter() == parameter);
-        CHECK(e.value() == value);
-        CHECK(contains(e.allowed(), allowed));
-        CHECK(what.rfind(
-                  function + ": " + parameter + " = " + value + " is outside the allowed range ",
-                  0) == 0);
-    } catch (const std::exception& e) {
-        FAIL_CHECK("wrong exception type, what(): " << e.what());
-    }
-}
-#define REFUSES(expr, function, parameter, value, allowed) \
-    refuses([&] { (void)(expr); }, #expr, function, parameter, value, allowed)
+using refusal::bad;
+using refusal::contains;
+using refusal::inf_v;
+using refusal::nan_v;
+using refusal::with_nonfinite;
 
 /// Checks a gsl_error (a std::runtime_error): status, routine, and words of the reason.
 template <class F>
@@ -136,7 +102,7 @@ const std::vector<bad_tol> bad_tolerances = {
 // ===================================================================================== adapter
 
 TEST_CASE("bad input: qags, qag, qagiu, qawc, qaws: non-finite bounds", "[bad_input][adapter]") {
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fg::qags(smooth, b.value, 1.0), "fretting::gsl::qags", "a", b.text,
                 "(a finite number)");
         REFUSES(fg::qags(smooth, 0.0, b.value), "fretting::gsl::qags", "b", b.text,
@@ -207,7 +173,7 @@ TEST_CASE("bad input: qaws, interval, exponents and log powers", "[bad_input][ad
 TEST_CASE("bad input: brent, bracket, tolerances, max_iter", "[bad_input][adapter]") {
     const char* fn = "fretting::gsl::brent";
     const auto f = [](double x) { return x - 0.3; };
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fg::brent(f, b.value, 1.0, 1e-12, 0.0), fn, "lower", b.text, "(a finite number)");
         REFUSES(fg::brent(f, 0.0, b.value, 1e-12, 0.0), fn, "upper", b.text, "(a finite number)");
     }
@@ -225,7 +191,7 @@ TEST_CASE("bad input: brent, bracket, tolerances, max_iter", "[bad_input][adapte
 
 TEST_CASE("bad input: hybrids, x0, epsabs, max_iter", "[bad_input][adapter]") {
     const char* fn = "fretting::gsl::hybrids";
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fg::hybrids(line2, {{b.value, 0.0}}, 1e-12), fn, "x0[0]", b.text,
                 "(a finite number)");
         REFUSES(fg::hybrids(line2, {{0.0, b.value}}, 1e-12), fn, "x0[1]", b.text,
@@ -287,7 +253,7 @@ TEST_CASE("GSL failures: a callable's exception comes back with its own type",
 
 TEST_CASE("bad input: solve_stick_zone_route, tau, beta_over_f, bulk_term", "[bad_input][route]") {
     const char* fn = "fretting::gsl::solve_stick_zone_route";
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fg::solve_stick_zone_route(b.value, -0.198), fn, "tau", b.text,
                 "(a finite number)");
         REFUSES(fg::solve_stick_zone_route(0.9, b.value), fn, "beta_over_f", b.text,
@@ -358,7 +324,7 @@ TEST_CASE("bad input: specimen_stress_quadrature, y, xi, f", "[bad_input][route]
     for (const bad& b : with_nonfinite({{0.0, "0"}, {-1.0, "-1"}}))
         REFUSES(fg::specimen_stress_quadrature(zone, 0.6, 0.0, b.value), fn, "y", b.text,
                 "0 < y < infinity");
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fg::specimen_stress_quadrature(zone, 0.6, b.value, 0.5), fn, "xi", b.text,
                 "a finite number");
     for (const bad& b : with_nonfinite({{0.0, "0"}, {-0.6, "-0.6"}}))
@@ -418,7 +384,7 @@ TEST_CASE("bad input: inverse problems, P, Q, A, beta, a, bulk_strain", "[bad_in
              with_nonfinite({{0.6, "0.6"}, {-0.5000000000000001, "-0.5000000000000001"}}))
             REFUSES(c.call(P0, Q0, A0, b.value, a0, 0.0), c.name, "beta", b.text,
                     "-0.5 <= beta <= 0.5");
-        for (const bad& b : nonfinite)
+        for (const bad& b : refusal::nonfinite())
             REFUSES(c.call(P0, Q0, A0, B0, a0, b.value), c.name, "bulk_strain", b.text,
                     "(a finite number)");
     }
@@ -434,7 +400,7 @@ TEST_CASE("bad input: inverse problems, P, Q, A, beta, a, bulk_strain", "[bad_in
         REFUSES(fg::tangential_force_for_stick_width(P0, b.value, A0, B0, a0, 0.5e-3), ft, "f",
                 b.text, "0 < f < inf");
     }
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fg::tangential_force_for_stick_width(P0, 0.6, A0, B0, a0, 0.5e-3, b.value), ft,
                 "bulk_strain", b.text, "(a finite number)");
 }
@@ -455,7 +421,7 @@ TEST_CASE("bad input: edge_slip_amplitude, f outside [|Q|/P, f_max]", "[bad_inpu
 TEST_CASE("bad input: friction_from_slip_amplitude, amplitude outside the attainable range",
           "[bad_input][inverse]") {
     const char* fn = "fretting::gsl::friction_from_slip_amplitude";
-    for (const bad& b : nonfinite)
+    for (const bad& b : refusal::nonfinite())
         REFUSES(fg::friction_from_slip_amplitude(P0, Q0, A0, B0, a0, b.value), fn, "amplitude",
                 b.text, "(a finite number)");
     const fg::attainable_range r = fg::slip_amplitude_range(P0, Q0, A0, B0, a0);
@@ -472,7 +438,7 @@ TEST_CASE("bad input: friction_from_stick_width and tangential_force_for_stick_w
           "[bad_input][inverse]") {
     const char* fw = "fretting::gsl::friction_from_stick_width";
     const char* ft = "fretting::gsl::tangential_force_for_stick_width";
-    for (const bad& b : nonfinite) {
+    for (const bad& b : refusal::nonfinite()) {
         REFUSES(fg::friction_from_stick_width(P0, Q0, A0, B0, a0, b.value), fw, "width", b.text,
                 "(a finite number)");
         REFUSES(fg::tangential_force_for_stick_width(P0, 0.6, A0, B0, a0, b.value), ft, "width",
