@@ -2,6 +2,7 @@
 // stick-zone ends, bounds, mirror symmetry, negative Q, eqns (4), (5), (13), refusals.
 // Quadrature checks (equilibrium, stick condition, eqn 8 by QAWC) are in tests/gsl.
 #include "catch.hpp"
+#include "refusal.hpp"
 
 #include <fretting/shear.hpp>
 #include <fretting/stick_zone.hpp>
@@ -14,17 +15,7 @@ namespace {
 constexpr double eps_d = std::numeric_limits<double>::epsilon();
 const double pi_d = fretting::pi<double>();
 
-template <class F>
-void check_refusal(F&& call, const std::string& parameter, const std::string& value) {
-    try {
-        call();
-        FAIL("no input_error for " << parameter << " = " << value);
-    } catch (const fretting::input_error& e) {
-        INFO(e.what());
-        CHECK(e.parameter() == parameter);
-        CHECK(e.value() == value);
-    }
-}
+using refusal::check_refusal;
 
 // Eqn (9) with the restored signs, literally: x- + alpha t in the first arctangent.
 double eqn9_literal(double alpha, double eps, double t) {

@@ -1,6 +1,7 @@
 // Stick zone (eqns 10a + 12 in closed form), eqn (10b), the regime, the validity domain, the
 // consistency residual for both signs of Q, Table 1 of the paper, refusals.
 #include "catch.hpp"
+#include "refusal.hpp"
 
 #include <fretting/stick_zone.hpp>
 
@@ -12,19 +13,7 @@ namespace {
 constexpr double eps_d = std::numeric_limits<double>::epsilon();
 const double pi_d = fretting::pi<double>();
 
-// The refusal names the parameter and the value.
-template <class F>
-void check_refusal(F&& call, const std::string& parameter, const std::string& value) {
-    try {
-        call();
-        FAIL("no input_error for " << parameter << " = " << value);
-    } catch (const fretting::input_error& e) {
-        INFO(e.what());
-        CHECK(e.parameter() == parameter);
-        CHECK(e.value() == value);
-        CHECK(std::string(e.what()).find(parameter + " = " + value) != std::string::npos);
-    }
-}
+using refusal::check_refusal;
 }  // namespace
 
 TEST_CASE("Table 1: alpha and eps for beta = -0.11, Q = P/2", "[stick_zone][paper]") {

@@ -1,5 +1,6 @@
 // Eqn (12) in closed form, eqns (14a), (14b); the 4.8 % of the text; refusals.
 #include "catch.hpp"
+#include "refusal.hpp"
 
 #include <fretting/stick_zone.hpp>
 #include <fretting/tangential_force.hpp>
@@ -10,17 +11,7 @@
 
 namespace {
 constexpr double eps_d = std::numeric_limits<double>::epsilon();
-template <class F>
-void check_refusal(F&& call, const std::string& parameter, const std::string& value) {
-    try {
-        call();
-        FAIL("no input_error for " << parameter << " = " << value);
-    } catch (const fretting::input_error& e) {
-        INFO(e.what());
-        CHECK(e.parameter() == parameter);
-        CHECK(e.value() == value);
-    }
-}
+using refusal::check_refusal;
 }  // namespace
 
 TEST_CASE("eqn (12) closed form gives back tau for the solved stick zone", "[tangential_force]") {

@@ -68,6 +68,20 @@ void refuses(F&& call, const char* expression, const std::string& function,
     }
 }
 
+/// A lighter check for the per-topic tests: input_error naming this parameter and value.
+template <class F>
+void check_refusal(F&& call, const std::string& parameter, const std::string& value) {
+    try {
+        call();
+        FAIL("no input_error for " << parameter << " = " << value);
+    } catch (const fretting::input_error& e) {
+        INFO(e.what());
+        CHECK(e.parameter() == parameter);
+        CHECK(e.value() == value);
+        CHECK(std::string(e.what()).find(parameter + " = " + value) != std::string::npos);
+    }
+}
+
 }  // namespace refusal
 
 #define REFUSES(expr, function, parameter, value, allowed) \
