@@ -178,8 +178,11 @@ void check_alpha_eps(const char* function, const Real& alpha, const Real& eps) {
             "0 <= alpha <= 1", "alpha = b/a is the stick-zone half-size over the half-width");
     using std::abs;
     const Real slack = Real(8) * std::numeric_limits<Real>::epsilon();
-    require(is_finite(eps) && abs(eps) <= (Real(1) - alpha) + slack, function, "eps", eps,
-            "|eps| <= 1 - alpha", "the stick zone must lie inside the contact");
+    // A few ulps of slack for zones solved on the validity boundary, but never |eps| > 1 (the
+    // stick point would lie outside the contact: 1 - |eps| < 0 makes x- or x+ negative).
+    require(is_finite(eps) && abs(eps) <= (Real(1) - alpha) + slack && abs(eps) <= Real(1),
+            function, "eps", eps, "|eps| <= 1 - alpha",
+            "the stick zone must lie inside the contact");
 }
 /// max(0, (c - alpha)(c + alpha)): the squared root argument of x-, x+ (clamped at rounding).
 template <class Real>

@@ -4,6 +4,7 @@
 #include "refusal.hpp"
 
 #include <fretting/stick_zone.hpp>
+#include <fretting/tangential_force.hpp>
 
 #include <cmath>
 #include <limits>
@@ -203,4 +204,16 @@ TEST_CASE("consistency_residual is accurate for a stick zone touching an edge",
         const double ref = static_cast<double>(std::log(xp / xm)) - pi_d * 0.3;
         CHECK(std::fabs(fretting::consistency_residual(alpha, eps, 0.3) - ref) <= 4 * eps_d);
     }
+}
+
+// Regression (fuzzer): |eps| a few ulps above 1 with a tiny alpha passed the rounding slack of
+// the |eps| <= 1 - alpha check and gave a NaN residual (x- < 0).
+TEST_CASE("consistency_residual and eqn (12) refuse |eps| > 1 even within the slack",
+          "[stick_zone][consistency][regression]") {
+    const double eps = std::nextafter(1.0, 2.0), alpha = 1.4432899320127035e-15;
+    check_refusal([&] { (void)fretting::consistency_residual(alpha, eps, 0.0); }, "eps",
+                  "1.0000000000000002");
+    check_refusal([&] { (void)fretting::tangential_force_coefficient(alpha, -eps); }, "eps",
+                  "-1.0000000000000002");
+    CHECK_FALSE(std::isnan(fretting::consistency_residual(alpha, 1.0 - alpha, 0.0)));
 }
