@@ -287,7 +287,7 @@ void fuzz_alpha_eps(reader& in) {
     const double alpha = in.real(0.0, 1.0), eps = in.real(-1.0, 1.0);
     const double bof = in.real(-3.0, 3.0), bulk = in.real(-1.0, 1.0), qs = in.real(-1.0, 1.0);
     const bool ae = finite(alpha) && alpha >= 0 && alpha <= 1 && finite(eps) &&
-                    std::abs(eps) <= (1 - alpha) + 8 * eps_d;
+                    std::abs(eps) <= (1 - alpha) + 8 * eps_d && std::abs(eps) <= 1;
     const bool ok = ae && finite(bof) && finite(bulk);
     double r = 0, r2 = 0, c = 0;
     const bool r_acc =
