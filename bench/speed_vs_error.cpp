@@ -451,9 +451,11 @@ point_set<Real> make_point_set(Points points) {
     return p;
 }
 
-template <class Real>
-void bench_shear() {
-    const point_set<Real> p = make_point_set<Real>(shear_points<Real>);
+/// Error against the 50-digit reference and median time per point of a closed form, scalar
+/// (`scalar(s, xi)`) and, but for long double, batch (`batch(s, xi, out, n)`); rows `closed_form`
+/// and `batch` of `quantity`. Points within 1e-5 alpha of a stick-zone end are reported apart.
+template <class Real, class Scalar, class Batch>
+void bench_pointwise(const char* quantity, const point_set<Real>& p, Scalar scalar, Batch batch) {
     const std::size_t n = p.total();
     worst_tracker ws, wb, ws_end, wb_end;
     std::vector<std::vector<Real>> out(p.x.size());
@@ -461,13 +463,13 @@ void bench_shear() {
         const auto& s = p.zones[k];
         const auto sm = convert<mp>(s);
         out[k].resize(p.x[k].size());
-        fretting::shear(s, p.x[k].data(), out[k].data(), p.x[k].size());
+        batch(s, p.x[k].data(), out[k].data(), p.x[k].size());
         for (std::size_t i = 0; i < p.x[k].size(); ++i) {
-            const mp ref = fretting::shear(sm, mp(p.x[k][i]));
+            const mp ref = scalar(sm, mp(p.x[k][i]));
             std::ostringstream at;
             at << p.where[k] << " xi=" << std::setprecision(17) << p.x[k][i];
             const bool end = near_end(s, p.x[k][i]);
-            (end ? ws_end : ws).add(rel_error(fretting::shear(s, p.x[k][i]), ref), at.str());
+            (end ? ws_end : ws).add(rel_error(scalar(s, p.x[k][i]), ref), at.str());
             (end ? wb_end : wb).add(rel_error(out[k][i], ref), at.str());
         }
     }
@@ -475,24 +477,37 @@ void bench_shear() {
         [&] {
             for (std::size_t k = 0; k < p.zones.size(); ++k)
                 for (Real xi : p.x[k]) {
-                    const Real q = fretting::shear(p.zones[k], xi);
-                    keep(q);
+                    const Real v = scalar(p.zones[k], xi);
+                    keep(v);
                 }
         },
         n, fast_samples, fast_sample_ns);
-    report({"shear", "closed_form", precision_name<Real>(), ns_scalar, ws.value, n, p.skipped,
+    report({quantity, "closed_form", precision_name<Real>(), ns_scalar, ws.value, n, p.skipped,
             ws.where, ws_end.value, ws_end.where});
     if constexpr (!std::is_same_v<Real, long double>) {
         const double ns_batch = median_ns(
             [&] {
                 for (std::size_t k = 0; k < p.zones.size(); ++k) {
-                    fretting::shear(p.zones[k], p.x[k].data(), out[k].data(), p.x[k].size());
+                    batch(p.zones[k], p.x[k].data(), out[k].data(), p.x[k].size());
                     keep(out[k][0]);
                 }
             },
             n, fast_samples, fast_sample_ns);
-        report(
-            {"shear", "batch", precision_name<Real>(), ns_batch, wb.value, n, p.skipped, wb.where});
+        report({quantity, "batch", precision_name<Real>(), ns_batch, wb.value, n, p.skipped,
+                wb.where});
+    }
+}
+
+template <class Real>
+void bench_shear() {
+    const point_set<Real> p = make_point_set<Real>(shear_points<Real>);
+    const std::size_t n = p.total();
+    bench_pointwise<Real>(
+        "shear", p, [](const auto& s, const auto& xi) { return fretting::shear(s, xi); },
+        [](const auto& s, const Real* xi, Real* q, std::size_t m) {
+            fretting::shear(s, xi, q, m);
+        });
+    if constexpr (!std::is_same_v<Real, long double>) {
         // The lower limit: the two arctangents and the square root of eqn (9) as printed, per
         // point, in the same loop (arguments by a few multiplications and additions).
         worst_tracker wt;
@@ -585,47 +600,10 @@ void bench_shear_qawc() {
 // slip per point
 template <class Real>
 void bench_slip() {
-    const point_set<Real> p = make_point_set<Real>(slip_points<Real>);
-    const std::size_t n = p.total();
-    worst_tracker ws, wb, ws_end, wb_end;
-    std::vector<std::vector<Real>> out(p.x.size());
-    for (std::size_t k = 0; k < p.zones.size(); ++k) {
-        const auto& s = p.zones[k];
-        const auto sm = convert<mp>(s);
-        out[k].resize(p.x[k].size());
-        fretting::slip(s, p.x[k].data(), out[k].data(), p.x[k].size());
-        for (std::size_t i = 0; i < p.x[k].size(); ++i) {
-            const mp ref = fretting::slip(sm, mp(p.x[k][i]));
-            std::ostringstream at;
-            at << p.where[k] << " xi=" << std::setprecision(17) << p.x[k][i];
-            const bool end = near_end(s, p.x[k][i]);
-            (end ? ws_end : ws).add(rel_error(fretting::slip(s, p.x[k][i]), ref), at.str());
-            (end ? wb_end : wb).add(rel_error(out[k][i], ref), at.str());
-        }
-    }
-    const double ns_scalar = median_ns(
-        [&] {
-            for (std::size_t k = 0; k < p.zones.size(); ++k)
-                for (Real xi : p.x[k]) {
-                    const Real g = fretting::slip(p.zones[k], xi);
-                    keep(g);
-                }
-        },
-        n, fast_samples, fast_sample_ns);
-    report({"slip", "closed_form", precision_name<Real>(), ns_scalar, ws.value, n, p.skipped,
-            ws.where, ws_end.value, ws_end.where});
-    if constexpr (!std::is_same_v<Real, long double>) {
-        const double ns_batch = median_ns(
-            [&] {
-                for (std::size_t k = 0; k < p.zones.size(); ++k) {
-                    fretting::slip(p.zones[k], p.x[k].data(), out[k].data(), p.x[k].size());
-                    keep(out[k][0]);
-                }
-            },
-            n, fast_samples, fast_sample_ns);
-        report(
-            {"slip", "batch", precision_name<Real>(), ns_batch, wb.value, n, p.skipped, wb.where});
-    }
+    bench_pointwise<Real>(
+        "slip", make_point_set<Real>(slip_points<Real>),
+        [](const auto& s, const auto& xi) { return fretting::slip(s, xi); },
+        [](const auto& s, const Real* xi, Real* g, std::size_t m) { fretting::slip(s, xi, g, m); });
 }
 
 void bench_slip_route(double tol) {
