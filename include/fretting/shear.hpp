@@ -18,6 +18,7 @@
 #define FRETTING_SHEAR_HPP
 
 #include <fretting/constants.hpp>
+#include <fretting/detail/functions.hpp>
 #include <fretting/error.hpp>
 #include <fretting/stick_zone.hpp>
 
@@ -69,8 +70,7 @@ template <class Real>
 Real shear(const stick_zone<Real>& s, Real xi) {
     constexpr const char* fn = "fretting::shear";
     using std::abs;
-    detail::require(detail::is_finite(xi) && abs(xi) <= Real(1), fn, "xi", xi, "-1 <= xi <= 1",
-                    "xi = (x - e)/a is the pad-centred coordinate; the contact is [-1, 1]");
+    detail::check_pad_position(fn, xi);
     const Real xp = s.sign * xi;  // positive problem
     const Real lo = -s.alpha - s.eps_pos, hi = s.alpha - s.eps_pos;
     if (!(s.alpha > Real(0)) || xp < lo || xp > hi) return s.sign;  // eqn (4)
@@ -87,8 +87,7 @@ Real shear_similar(Real alpha, Real xi) {
     using std::atan2;
     using std::sqrt;
     detail::check_alpha_eps(fn, alpha, Real(0));
-    detail::require(detail::is_finite(xi) && abs(xi) <= Real(1), fn, "xi", xi, "-1 <= xi <= 1",
-                    "the contact is [-1, 1]");
+    detail::check_pad_position(fn, xi);
     const Real x = abs(xi);
     if (x > alpha) return Real(1);
     const Real num = sqrt((Real(1) - alpha) * (Real(1) + alpha));

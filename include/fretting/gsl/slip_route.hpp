@@ -24,6 +24,7 @@
 #ifndef FRETTING_GSL_SLIP_ROUTE_HPP
 #define FRETTING_GSL_SLIP_ROUTE_HPP
 
+#include <fretting/detail/functions.hpp>
 #include <fretting/gsl/adapter.hpp>
 #include <fretting/slip.hpp>
 #include <fretting/stick_zone.hpp>
@@ -157,8 +158,7 @@ inline slip_route_result slip_gradient_route(const stick_zone<double>& s, double
 /// on the side of xi (the stick point at full slip); 0 in the stick zone.
 inline slip_route_result slip_route(const stick_zone<double>& s, double xi,
                                     tolerances tol = {0.0, 1e-12, 1000}) {
-    fretting::detail::require(std::isfinite(xi) && std::fabs(xi) <= 1.0,
-                              "fretting::gsl::slip_route", "xi", xi, "-1 <= xi <= 1");
+    fretting::detail::check_pad_position("fretting::gsl::slip_route", xi);
     const detail::route_frame fr = detail::make_route_frame(s);
     const double u = s.sign * xi + fr.eps;
     if (fr.alpha > 0.0 && std::fabs(u) <= fr.alpha) return {0.0, 0.0};
