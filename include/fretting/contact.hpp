@@ -221,7 +221,8 @@ public:
     /// pad-centred x (m) and the depth y >= 0 (m): the uniform pressure p0, the specimen's share
     /// -q of the shear, and the bulk stress of the specimen (bulk_stress()). Every x is
     /// accepted (the field decays away from the contact); on the surface y = 0 the edges
-    /// x = -+a are refused (singular). A contact from from_constants with a bulk strain has no
+    /// x = -+a are refused (singular), also where x/a rounds to -+1 and y/a to 0 (within the
+    /// rounding of an edge). A contact from from_constants with a bulk strain has no
     /// bulk stress (no E to convert it): refused (input_error naming bulk_strain).
     stress_state<Real> specimen_stress(Real x, Real y) const {
         constexpr const char* fn = "fretting::contact::specimen_stress";
@@ -238,7 +239,8 @@ public:
         return out;
     }
     /// Surface direct stress sigma_xx of the specimen (Pa) at the pad-centred x (m), x != -+a:
-    /// logarithmically singular at the edges (tension at tensile_edge()), docs/section4.md.
+    /// logarithmically singular at the edges (tension at tensile_edge()), docs/section4.md;
+    /// refused where x/a rounds to -+1.
     Real surface_stress_xx(Real x) const {
         constexpr const char* fn = "fretting::contact::surface_stress_xx";
         const Real xi = checked_field_point(fn, x, Real(0));
@@ -328,7 +330,15 @@ private:
         detail::require(y > Real(0) || abs(x) != a_, function, "x", x,
                         "x != -a and x != a on the surface y = 0 (m)",
                         "the stresses are singular at the contact edges");
-        return far_field(x / a_);
+        const Real xi = far_field(x / a_);
+        // x within the rounding of an edge (x/a rounds to -+1) on the surface, or y/a underflows
+        if (!(y / a_ > Real(0) || abs(xi) != Real(1)))
+            throw input_error(function, "x", detail::format_value(x),
+                              "x/a != -1 and x/a != 1 in this precision where y/a = 0 (m), a = " +
+                                  detail::format_value(a_),
+                              "the point is within the rounding of a contact edge, where the "
+                              "surface stresses are singular");
+        return xi;
     }
     // A finite x or y far from a small contact may overflow x/a: the field there is the far
     // field, the value at the largest finite coordinate (to rounding).

@@ -293,3 +293,23 @@ TEST_CASE("fuzz regression: the full-slip force for a subnormal f P is one the c
     CHECK(full_slip_forces_refused<long double>() == 0);
     CHECK(full_slip_forces_refused<float>() == 0);
 }
+
+TEST_CASE("fuzz regression: a surface point whose depth y/a underflows next to an edge", "[fuzz]") {
+    // a = 5.96e180 m, y = 8.9e-304 m: y > 0 passed the facade's edge check, y/a underflowed to 0
+    // and the normalised function refused xi = 1 on the surface under its own name
+    const double a = 5.96493248243742737306e+180, y = 8.88605496133435944351e-304;
+    const auto c = fr::contact<double>::from_constants(0.5, 0.5, 1e9, -0.05 * 1e9, a, 0.05);
+    for (const double x : {a, -a}) {
+        CHECK(refusal_function([&] { c.specimen_stress(x, y); }) ==
+              "fretting::contact::specimen_stress / x");
+        CHECK(refusal_function([&] { c.specimen_stress(x, 0.0); }) ==
+              "fretting::contact::specimen_stress / x");
+    }
+    // points off the edge at that depth are the surface values; deeper ones are computed
+    const auto s0 = c.specimen_stress(0.5 * a, y);
+    const auto s1 = c.specimen_stress(0.5 * a, 0.0);
+    CHECK(s0.xx == s1.xx);
+    CHECK(s0.yy == s1.yy);
+    CHECK(s0.xy == s1.xy);
+    CHECK(std::isfinite(c.specimen_stress(a, 1e-3 * a).xx));
+}

@@ -1822,7 +1822,21 @@ void run(int entry, reader& in) {
     }
 }
 
+#if defined(FRETTING_FUZZ_FAST)
+// The fast target (fuzz_public_api_fast): every entry but cycle_fatigue, whose critical-plane
+// searches take about 1 ms per accepted input, 30 times the mean of the others; the full target
+// fuzzes it. Entry 13 of an input is read as entry 14.
+constexpr int entries = 14;
+int entry_of(std::uint8_t first) {
+    const int e = (first & 31) % entries;
+    return e < 13 ? e : e + 1;
+}
+#else
 constexpr int entries = 15;
+int entry_of(std::uint8_t first) {
+    return (first & 31) % entries;
+}
+#endif
 
 }  // namespace
 
@@ -1830,7 +1844,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     reader in(data, size);
     current = fuzz::trace{};
     const std::uint8_t first = in.byte();
-    const int entry = (first & 31) % entries;
+    const int entry = entry_of(first);
     switch ((first >> 5) % 3) {
         case 0:
             run<double>(entry, in);

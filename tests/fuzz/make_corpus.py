@@ -107,6 +107,13 @@ for p in (FLOAT, LONG_DOUBLE):
 public["regression-eps-above-one"] = (
     head(2) + raw(1.4e-15) + raw(1 + 2**-52) + shaped(0.5) + shaped(0.5) + edge(8))
 
+# contact::specimen_stress at x = a = 5.96e180 m, y = 8.9e-304 m: y/a underflowed to the
+# surface and the normalised function refused xi = 1 under its own name (as found)
+public["regression-contact-stress-depth-underflow"] = base64.b64decode(
+    "BhoaGhYaGhoaGhoaGhoaGhoaGhoaBwEAAIADAQEAMDMz+QAAd2UGBgYGBgYGBgYGBgYGBgYGBgYGBgYGBgYGBgYG"
+    "KioqKioqKjIqKioqWyoqKioqKioqKioNABoaGhoaGhoaGhoaGhoaGhoaGhoaBwAwMzP5AAB3ZSAAAAAAAIADAQkA"
+    "MDM3MzP+////AABmZjs=")
+
 # friction_from_stick_width of the zone at f_min (float; Q = k P subnormal, 9e-44): the width,
 # rounded just under the zone at f_min = |Q|/P rounded up, had no sign change to bracket and the
 # root finder's unconverged midpoint (2 f_min) came back (the libFuzzer reproducer as found)
