@@ -221,8 +221,8 @@ public:
     /// pad-centred x (m) and the depth y >= 0 (m): the uniform pressure p0, the specimen's share
     /// -q of the shear, and the bulk stress of the specimen (bulk_stress()). Every x is
     /// accepted (the field decays away from the contact); on the surface y = 0 the edges
-    /// x = -+a are refused (singular), also where x/a rounds to -+1 and y/a to 0 (within the
-    /// rounding of an edge). A contact from from_constants with a bulk strain has no
+    /// x = -+a are refused (singular), also at a depth y > 0 whose y/a underflows to 0 (the
+    /// surface in this precision). A contact from from_constants with a bulk strain has no
     /// bulk stress (no E to convert it): refused (input_error naming bulk_strain).
     stress_state<Real> specimen_stress(Real x, Real y) const {
         constexpr const char* fn = "fretting::contact::specimen_stress";
@@ -239,8 +239,7 @@ public:
         return out;
     }
     /// Surface direct stress sigma_xx of the specimen (Pa) at the pad-centred x (m), x != -+a:
-    /// logarithmically singular at the edges (tension at tensile_edge()), docs/section4.md;
-    /// refused where x/a rounds to -+1.
+    /// logarithmically singular at the edges (tension at tensile_edge()), docs/section4.md.
     Real surface_stress_xx(Real x) const {
         constexpr const char* fn = "fretting::contact::surface_stress_xx";
         const Real xi = checked_field_point(fn, x, Real(0));
@@ -331,7 +330,8 @@ private:
                         "x != -a and x != a on the surface y = 0 (m)",
                         "the stresses are singular at the contact edges");
         const Real xi = far_field(x / a_);
-        // x within the rounding of an edge (x/a rounds to -+1) on the surface, or y/a underflows
+        // an edge at a depth y > 0 whose y/a underflows (x/a is -+1 only for x = -+a: the
+        // quotient is correctly rounded and x, a differ by at least an ulp)
         if (!(y / a_ > Real(0) || abs(xi) != Real(1)))
             throw input_error(function, "x", detail::format_value(x),
                               "x/a != -1 and x/a != 1 in this precision where y/a = 0 (m), a = " +
