@@ -199,7 +199,8 @@ inverse_setup<Real> make_inverse_setup(const char* fn, const contact_loads<Real>
 }
 
 /// The stick zone at friction coefficient f in [k, f_max]. A load the rules refuse only by the
-/// rounding of the validity limit (inside the attainable range) is taken on the limit.
+/// rounding of the validity limit (inside the attainable range) is taken on the limit; one
+/// refused by the rounding of tanh(pi |lambda|/2) to 1 at the nearest beta/f accepted.
 template <class Real>
 stick_zone<Real> zone_at(const inverse_setup<Real>& s, const Real& f) {
     using std::abs;
@@ -208,6 +209,20 @@ stick_zone<Real> zone_at(const inverse_setup<Real>& s, const Real& f) {
     const load_check<Real> c = load_at(s.in, f, tau, bulk, g);
     if (c.ok()) return stick_zone_access::solve(tau, c.lambda, g);
     if (c.status == load_status::pad_slides) return solve_stick_zone(Real(1), s.in.beta / f, bulk);
+    if (c.status == load_status::lambda_too_large) {
+        // tanh(pi |lambda|/2) = E/(E + 2) rounds to 1 at this f although it does not at the ends
+        // of the range around it (the rounding is not monotone in f): the zone of the nearest
+        // beta/f towards 0 that the rules accept
+        using std::nextafter;
+        Real b = s.in.beta / f;
+        for (int i = 0; i < 64; ++i) {
+            b = nextafter(b, Real(0));
+            const load_check<Real> n = classify(tau, b, bulk, g);
+            if (n.ok()) return stick_zone_access::solve(tau, n.lambda, g);
+            if (n.status == load_status::stick_zone_reaches_edge)
+                return solve_stick_zone(n.validity_limit, b, bulk);
+        }
+    }
     return solve_stick_zone(c.validity_limit, s.in.beta / f, bulk);
 }
 

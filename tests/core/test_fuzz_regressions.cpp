@@ -313,3 +313,32 @@ TEST_CASE("fuzz regression: a surface point whose depth y/a underflows next to a
     CHECK(s0.xy == s1.xy);
     CHECK(std::isfinite(c.specimen_stress(a, 1e-3 * a).xx));
 }
+
+TEST_CASE("fuzz regression: an f of the range where tanh(pi |lambda|/2) rounds to 1", "[fuzz]") {
+    // long double (64-bit significand), A = 1e-3926: lambda = beta/f = -14.56 gives
+    // tanh(pi |lambda|/2) = 1 - 2.8e-20, which rounds to 1 at some f between f_min and f_max
+    // (the rounding is not monotone in f) although both ends are accepted; the amplitude there
+    // was refused as solve_stick_zone: tau = nan
+    if constexpr (std::numeric_limits<long double>::digits == 64 &&
+                  std::numeric_limits<long double>::min_exponent10 < -4900) {
+        using T = long double;
+        const T A = 1.02085177886218139807e-3926L, beta = -0.449019607843137254905L,
+                P = 50980392.1578117647041L, a = 0.0470741431097886029362L,
+                k = -0.0308489738726148418407L;
+        const fr::contact_loads<T> l{A, beta, P, k * P, a, 0};
+        const auto r = fr::slip_amplitude_range(l);
+        REQUIRE(r.f_max > r.f_min);
+        int refused_inside = 0;
+        for (T f = r.f_min; f <= r.f_max; f = std::nextafter(f, T(1))) {
+            T tau, bulk;
+            fr::detail::gamma_exponential<T> g;
+            if (fr::detail::load_at(l, f, tau, bulk, g).status == fr::load_status::lambda_too_large)
+                ++refused_inside;
+            const T amp = fr::edge_slip_amplitude(l, f);
+            CHECK(std::isfinite(amp));
+            CHECK(amp >= r.lower * (1 - 8 * std::numeric_limits<T>::epsilon()));
+            CHECK(amp <= r.upper * (1 + 8 * std::numeric_limits<T>::epsilon()));
+        }
+        CHECK(refused_inside > 0);  // the case this checks is there
+    }
+}

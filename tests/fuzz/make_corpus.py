@@ -107,6 +107,11 @@ for p in (FLOAT, LONG_DOUBLE):
 public["regression-eps-above-one"] = (
     head(2) + raw(1.4e-15) + raw(1 + 2**-52) + shaped(0.5) + shaped(0.5) + edge(8))
 
+# edge_slip_amplitude (long double, A = 1e-3926) at an f between f_min and f_max where
+# tanh(pi |lambda|/2) rounds to 1: the zone was solved at a NaN limit (as found)
+public["regression-inverse-tanh-rounds-to-one"] = base64.b64decode(
+    "q/z+/w9gDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0MDQ0NDQ0NJA18vlEAY0UAAABhRA==")
+
 # contact::specimen_stress at x = a = 5.96e180 m, y = 8.9e-304 m: y/a underflowed to the
 # surface and the normalised function refused xi = 1 under its own name (as found)
 public["regression-contact-stress-depth-underflow"] = base64.b64decode(
