@@ -476,6 +476,14 @@ private:
                         detail::format_value(c.lambda) + ")",
                     "the full-slip stick point would lie on a contact edge");
             case load_status::unloaded_dissimilar:
+                // (f P times the limit may underflow to 0, which would read as |Q| >= 0)
+                if (!(fP * c.validity_limit > Real(0)))
+                    refuse("Q", Q,
+                           "Q != 0 (N/m) when beta/f + eps2/(f p0 A) = " +
+                               detail::format_value(c.lambda) + " != 0",
+                           "without a tangential force a dissimilar pair has no stick zone inside "
+                           "the contact: the complete-stick shear (5) is unbounded at the edges");
+                [[fallthrough]];
             case load_status::stick_zone_reaches_edge:
                 refuse("Q", Q,
                        "|Q| >= f P validity_limit = f P tanh(pi |beta/f + eps2/(f p0 A)| / 2) = " +

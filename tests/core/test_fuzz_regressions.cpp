@@ -342,3 +342,34 @@ TEST_CASE("fuzz regression: an f of the range where tanh(pi |lambda|/2) rounds t
         CHECK(refused_inside > 0);  // the case this checks is there
     }
 }
+
+TEST_CASE("fuzz regression: an unloaded dissimilar contact whose f P validity_limit underflows",
+          "[fuzz]") {
+    // long double: Q = tau f P underflows to -0, the bulk term eps2/(f p0 A) = 8e-4393 is
+    // representable (f p0 A alone overflows): no stick zone inside the contact. The refusal read
+    // "Q = -0 is outside |Q| >= f P validity_limit = ... = 0 (N/m)"; it now names the cause.
+    if constexpr (std::numeric_limits<long double>::digits == 64 &&
+                  std::numeric_limits<long double>::max_exponent10 > 4900) {
+        using T = long double;
+        const T A = 6.98480935445371475517e+3169L, beta = -1.82259976594123730126e-4950L,
+                P = 1.05247691362701713711e-4933L, a = 6.07677449523815838362e-4932L,
+                f = 1.06662415502054413856e+4128L, tau = -9.8716623283309416932e-4181L,
+                eps2 = 5.21932561246103018913e+2903L;
+        const T Q = tau * f * P;
+        REQUIRE(Q == 0);
+        std::string what;
+        try {
+            (void)fr::contact<T>::from_constants(A, beta, P, Q, a, f, {eps2});
+        } catch (const fr::input_error& e) {
+            CHECK(e.parameter() == "Q");
+            what = e.what();
+        }
+        CHECK(what.find("Q != 0 (N/m) when beta/f + eps2/(f p0 A) = ") != std::string::npos);
+        // without the bulk strain the pair is unloaded with lambda = beta/f = -0: complete stick
+        CHECK(fr::contact<T>::from_constants(A, beta, P, Q, a, f).tau() == 0);
+    }
+    // the ordinary case keeps the limit in N/m
+    const auto w = refusal_function(
+        [] { (void)fr::contact<double>::from_constants(1e-11, -0.2, 1e4, 0.0, 1e-3, 0.5); });
+    CHECK(w == "fretting::contact / Q");
+}

@@ -770,8 +770,11 @@ void fuzz_contact(reader& in) {
                               finite(P) && P > T(0) && finite(a) && a > T(0) && finite(f) &&
                               f > T(0) && finite(f * P) && finite(p0) && p0 > T(0) && finite(Q) &&
                               finite(bulk_in) && std::abs(Q) <= f * P;
-        if (moderate) {
-            const T bulk = bulk_in / (f * p0 * A);
+        // (the reference bulk term only where its denominator is representable: the contact
+        // forms it as one scaled product, finite where f p0 A alone overflows)
+        const T den = f * p0 * A;
+        if (moderate && finite(den) && den >= std::numeric_limits<T>::min()) {
+            const T bulk = bulk_in / den;
             if (finite(bulk) &&
                 fr::classify_load(fr::detail::force_ratio(Q, f, P), beta / f, bulk).ok())
                 FUZZ_CHECK(ok || fuzz::last.overflow);

@@ -112,6 +112,12 @@ public["regression-eps-above-one"] = (
 public["regression-inverse-tanh-rounds-to-one"] = base64.b64decode(
     "q/z+/w9gDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0MDQ0NDQ0NJA18vlEAY0UAAABhRA==")
 
+# contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
+# denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
+public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
+    "RgAAAAAAAAAAAP8gaXO1IG9Xa/MBAIiWKKvqBMYBBAAAAABgVna+8lnnAQC4ndiz1wToFgGQdQBJCFL4pgEAIMGJ"
+    "q1TUFgEAMEjDdaxlVAF1dHNpZGUgdGhlIAEAAAAAAADXcmFuZ2Ug//////8AqToBAeExMIQAAAIBAIhtc9Dpnc8=")
+
 # contact::specimen_stress at x = a = 5.96e180 m, y = 8.9e-304 m: y/a underflowed to the
 # surface and the normalised function refused xi = 1 under its own name (as found)
 public["regression-contact-stress-depth-underflow"] = base64.b64decode(
