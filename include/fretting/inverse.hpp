@@ -204,26 +204,21 @@ inverse_setup<Real> make_inverse_setup(const char* fn, const contact_loads<Real>
 template <class Real>
 stick_zone<Real> zone_at(const inverse_setup<Real>& s, const Real& f) {
     using std::abs;
+    using std::nextafter;
     Real tau, bulk;
     gamma_exponential<Real> g;
-    const load_check<Real> c = load_at(s.in, f, tau, bulk, g);
-    if (c.ok()) return stick_zone_access::solve(tau, c.lambda, g);
-    if (c.status == load_status::pad_slides) return solve_stick_zone(Real(1), s.in.beta / f, bulk);
-    if (c.status == load_status::lambda_too_large) {
-        // tanh(pi |lambda|/2) = E/(E + 2) rounds to 1 at this f although it does not at the ends
-        // of the range around it (the rounding is not monotone in f): the zone of the nearest
-        // beta/f towards 0 that the rules accept
-        using std::nextafter;
-        Real b = s.in.beta / f;
-        for (int i = 0; i < 64; ++i) {
-            b = nextafter(b, Real(0));
-            const load_check<Real> n = classify(tau, b, bulk, g);
-            if (n.ok()) return stick_zone_access::solve(tau, n.lambda, g);
-            if (n.status == load_status::stick_zone_reaches_edge)
-                return solve_stick_zone(n.validity_limit, b, bulk);
-        }
+    load_check<Real> c = load_at(s.in, f, tau, bulk, g);
+    // tanh(pi |lambda|/2) = E/(E + 2) may round to 1 at an f of the range (or an ulp outside
+    // it, where the solver looks) although it does not at the range's ends: the rounding is not
+    // monotone in f. The zone is then the one of the nearest beta/f towards 0 that rounds below.
+    Real b = s.in.beta / f;
+    for (int i = 0; i < 64 && c.status == load_status::lambda_too_large; ++i) {
+        b = nextafter(b, Real(0));
+        c = classify(tau, b, bulk, g);
     }
-    return solve_stick_zone(c.validity_limit, s.in.beta / f, bulk);
+    if (c.ok()) return stick_zone_access::solve(tau, c.lambda, g);
+    if (c.status == load_status::pad_slides) return solve_stick_zone(Real(1), b, bulk);
+    return solve_stick_zone(c.validity_limit, b, bulk);
 }
 
 /// Tip-to-tip edge-slip amplitude (m) at f: (A f P/2) g(-1) + (A f P/2) g(+1), formed as

@@ -340,6 +340,18 @@ TEST_CASE("fuzz regression: an f of the range where tanh(pi |lambda|/2) rounds t
             CHECK(amp <= r.upper * (1 + 8 * std::numeric_limits<T>::epsilon()));
         }
         CHECK(refused_inside > 0);  // the case this checks is there
+        // an ulp below f_min (where the root finder of friction_from_stick_width looks: 1/(1/f)
+        // rounding) the rule refuses tanh = 1 before |Q| > f P: the zone was solved at NaN
+        const T beta2 = -0.449020028114315113827L, k2 = -0.0308517049760649017314L;
+        const fr::contact_loads<T> l2{A, beta2, P, k2 * P, a, 0};
+        const auto w = fr::stick_width_range(l2);
+        REQUIRE(w.upper > 0);
+        for (int i = 0; i <= 16; ++i) {
+            const T width = w.upper * T(i) / T(16);
+            const T f = fr::friction_from_stick_width(l2, width);
+            CHECK(f >= w.f_min);
+            CHECK(f <= w.f_max);
+        }
     }
 }
 

@@ -112,6 +112,11 @@ public["regression-eps-above-one"] = (
 public["regression-inverse-tanh-rounds-to-one"] = base64.b64decode(
     "q/z+/w9gDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0MDQ0NDQ0NJA18vlEAY0UAAABhRA==")
 
+# friction_from_stick_width (long double, the same contact): the root finder looked an ulp
+# below f_min, where tanh(pi |lambda|/2) rounding to 1 is refused before |Q| > f P (as found)
+public["regression-inverse-tanh-rounds-to-one-below-f-min"] = base64.b64decode(
+    "q/z+/w9gDQ0NDQ0NDQ0NAQAABg0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0MDQ0NDQ0kDQ18vkEAY0UAAABhRA==")
+
 # contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
 # denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
 public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
