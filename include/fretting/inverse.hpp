@@ -194,6 +194,16 @@ inverse_setup<Real> make_inverse_setup(const char* fn, const contact_loads<Real>
     for (int i = 0; i < 4096 && !valid_at(l, f_max); ++i) f_max = nextafter(f_max, Real(0));
     for (int i = 0; i < 4096 && valid_at(l, nextafter(f_max, up)); ++i)
         f_max = nextafter(f_max, up);
+    // tau = |Q|/(f P) moves in steps where Q and P are subnormal: from one f to the next it can
+    // pass from above 1 (the pad slides) to below the validity limit, so that no f is a load of
+    // the model
+    if (!(f_max >= s.k && valid_at(l, f_max)))
+        throw input_error(fn, "Q", format_value(l.Q),
+                          "a friction coefficient f with f P validity_limit <= |Q| <= f P in this "
+                          "precision (P = " +
+                              format_value(l.P) + ")",
+                          "the rounding of tau = |Q|/(f P) leaves no f inside the model: the "
+                          "attainable range is empty");
     s.f_max = f_max;
     return s;
 }

@@ -385,3 +385,19 @@ TEST_CASE("fuzz regression: an unloaded dissimilar contact whose f P validity_li
         [] { (void)fr::contact<double>::from_constants(1e-11, -0.2, 1e4, 0.0, 1e-3, 0.5); });
     CHECK(w == "fretting::contact / Q");
 }
+
+TEST_CASE("fuzz regression: loads whose rounding leaves no friction coefficient", "[fuzz]") {
+    // Q = 3.6e-311, P = 9.3e-310 (subnormal): tau = |Q|/(f P) steps from above 1 at f_min - ulp
+    // to 1 - 2 ulp at f_min, below the validity limit 1 - 1 ulp: no f is a load of the model.
+    // The ranges came back with f_max < f_min (and edge_slip_amplitude refused its own f_min).
+    const fr::contact_loads<double> l{
+        6.05007902388278384765e+275, 0.464880027054794697783,
+        9.25735225382242832332e-310, 0.0390670865189794991323 * 9.25735225382242832332e-310,
+        8.51927219947466292515e-312, -0.00100000000000000002082};
+    CHECK(refusal_function([&] { (void)fr::slip_amplitude_range(l); }) ==
+          "fretting::slip_amplitude_range / Q");
+    CHECK(refusal_function([&] { (void)fr::stick_width_range(l); }) ==
+          "fretting::stick_width_range / Q");
+    CHECK(refusal_function([&] { (void)fr::friction_from_slip_amplitude(l, 1e-30); }) ==
+          "fretting::friction_from_slip_amplitude / Q");
+}

@@ -1158,11 +1158,24 @@ void fuzz_inverse(reader& in) {
     if (r_ok != w_ok) FUZZ_CHECK(w_ok && fuzz::last.overflow && fuzz::last.parameter == "A, Q");
     const T eps = eps_of<T>();
     const T inf = std::numeric_limits<T>::infinity();
+    // The amplitude is monotone in f only to its rounding: 8 eps, and where the bulk term
+    // cancels beta the rounding of lambda = beta/f + 2 a eps2/(f P A) (each term rounded, their
+    // sum small): an error of about eps (|beta| + |term| - |beta + term|)/f in lambda, 2 eps per
+    // unit of it allowed (measured in float next to f = |Q|/P: 43 eps at 223, where the slack
+    // is 454 eps).
+    T amp_slack = T(8) * eps;
+    if (r_ok && eps2 != T(0)) {
+        using R = wider_t<T>;
+        const R term = R(2) * R(a) * R(eps2) / (R(P) * R(A));
+        const R cancel =
+            (fuzz::m_abs(R(beta)) + fuzz::m_abs(term) - fuzz::m_abs(R(beta) + term)) / R(r.f_min);
+        amp_slack = T(8) * eps + T(2) * eps * static_cast<T>(cancel);
+    }
     if (r_ok) {
         FUZZ_CHECK(r.f_min == w.f_min && r.f_max == w.f_max);
         FUZZ_CHECK(finite(r.f_min) && r.f_min > T(0) && r.f_max >= r.f_min);
         // (up to the rounding of the amplitude where f_max is within a few ulps of f_min)
-        FUZZ_CHECK(finite(r.upper) && r.upper >= r.lower * (T(1) - T(8) * eps) && r.lower >= T(0));
+        FUZZ_CHECK(finite(r.upper) && r.upper >= r.lower * (T(1) - amp_slack) && r.lower >= T(0));
         FUZZ_CHECK(w.lower == T(0) && w.upper <= T(2) * a && w.upper >= T(0));
         // the ends are the contact's own rule: f_min the first f with |Q| <= f P, f_max the
         // largest f classify_load accepts
@@ -1190,8 +1203,8 @@ void fuzz_inverse(reader& in) {
                         "fretting::edge_slip_amplitude", {"f", "A, Q"}) == in_range);
     if (!in_range) return;
     // (the amplitude is monotone in f up to its rounding)
-    FUZZ_CHECK(finite(amp) && amp >= r.lower * (T(1) - T(8) * eps) &&
-               amp <= r.upper * (T(1) + T(8) * eps));
+    FUZZ_CHECK(finite(amp) && amp >= r.lower * (T(1) - amp_slack) &&
+               amp <= r.upper * (T(1) + amp_slack));
     {
         // the facade at f gives the same tip-to-tip amplitude
         std::optional<fr::contact<T>> c;
@@ -1220,7 +1233,7 @@ void fuzz_inverse(reader& in) {
         // (up to the rounding of the amplitude, where it is flat at that level, and the
         // granularity of the normalised edge slips where they are subnormal: f ~ 1/sqrt(tiny))
         const T noise =
-            T(8) * eps * amp + fr::detail::scaled_product({A, back, P, T(4) * tiny_of<T>()});
+            amp_slack * amp + fr::detail::scaled_product({A, back, P, T(4) * tiny_of<T>()});
         if (f1 >= r.f_min) FUZZ_CHECK(fr::edge_slip_amplitude(l, f1) >= amp - noise);
         if (f2 <= r.f_max) FUZZ_CHECK(fr::edge_slip_amplitude(l, f2) <= amp + noise);
     }

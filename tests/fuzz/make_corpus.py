@@ -117,6 +117,18 @@ public["regression-inverse-tanh-rounds-to-one"] = base64.b64decode(
 public["regression-inverse-tanh-rounds-to-one-below-f-min"] = base64.b64decode(
     "q/z+/w9gDQ0NDQ0NDQ0NAQAABg0NDQ0NDQ0NDQ0NDQ0NDQ0NDQ0MDQ0NDQ0kDQ18vkEAY0UAAABhRA==")
 
+# the inverse problems with subnormal Q and P (double): tau = |Q|/(f P) steps over the whole
+# valid band between two neighbouring f, no f is a load of the model (f_max came back below
+# f_min); and two float loads whose bulk term cancels beta (lambda's rounding makes the amplitude
+# non-monotone at the 43 eps level next to f = |Q|/P) (as found)
+public["regression-inverse-empty-range"] = base64.b64decode(
+    "eex5eXl5eXkxeXl5eZHDoGAC9wBVKKyvaaoAAAAweXl5kQEAAHl5eXl5eSYAhWUx")
+public["regression-inverse-bulk-cancellation-amplitude"] = base64.b64decode(
+    "KwEAKADuH23trQEAkC+3l6W/dQHVAFh1Rn+QCLlMAWJldGFA/xh6ubm5ubm5uTG5ubm5ubm5ubm5ubm5ublA")
+public["regression-inverse-bulk-cancellation-range"] = base64.b64decode(
+    "KwEAKADuH23trQEAkC+3l6VodQHVAFh1Rn+QCLlMAWJldGFA/xh6ubm5ubm5uTG5uTC5ubm5ubm5ubm5ubm5ubm5"
+    "uZ4=")
+
 # contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
 # denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
 public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
