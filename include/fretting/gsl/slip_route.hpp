@@ -44,6 +44,7 @@ namespace detail {
 
 struct route_frame {
     double alpha, eps, lambda, xm, xp;
+    double gm, gp;  ///< x- - alpha, x+ - alpha: the kernel's denominators at s = -1, +1
 };
 
 inline route_frame make_route_frame(const stick_zone<double>& s) {
@@ -54,15 +55,24 @@ inline route_frame make_route_frame(const stick_zone<double>& s) {
     // the printed 1 -+ eps + sqrt((1 -+ eps)^2 - alpha^2) from the rounded alpha, eps would not.
     const double xm = al > 0 ? al / access::r1(s) : 2.0 * (1.0 - e);
     const double xp = al > 0 ? al / access::r2(s) : 2.0 * (1.0 + e);
-    return {al, e, s.lambda(), xm, xp};
+    return {al, e, s.lambda(), xm, xp, std::fmax(xm - al, 0.0), std::fmax(xp - al, 0.0)};
 }
 
-/// K(s) = sqrt(1 - s^2) I(alpha, eps, s) / (2 pi), the arctangent form of I quoted below eqn (8).
-/// At the end of a stick zone that touches a contact edge (x- = alpha, or x+ = alpha) the
-/// denominator and r vanish together: the term is its limit pi/2 there.
-inline double stick_kernel(const route_frame& fr, double s) {
-    const double r = fr.alpha * std::sqrt((1.0 - s) * (1.0 + s));
-    const double d1 = fr.xm + fr.alpha * s, d2 = fr.xp - fr.alpha * s;  // >= 0 in the zone
+/// A point s of [-1, 1] with 1 - s and 1 + s, exact where they are small: next to an end the
+/// route integrates in the distance from it, which s itself resolves only to eps_d.
+struct kernel_point {
+    double s, one_minus_s, one_plus_s;
+};
+
+/// K(s) = sqrt(1 - s^2) I(alpha, eps, s) / (2 pi), the arctangent form of I quoted below eqn (8),
+/// its denominators x- + alpha s = (x- - alpha) + alpha (1 + s) and x+ - alpha s = (x+ - alpha) +
+/// alpha (1 - s) formed from the distance to the nearer end. At the end of a stick zone that
+/// touches a contact edge (x- = alpha, or x+ = alpha) the denominator and r vanish together: the
+/// term is its limit pi/2 there.
+inline double stick_kernel(const route_frame& fr, const kernel_point& p) {
+    const double r = fr.alpha * std::sqrt(p.one_minus_s * p.one_plus_s);
+    const double d1 = p.s < 0 ? fr.gm + fr.alpha * p.one_plus_s : fr.xm + fr.alpha * p.s;
+    const double d2 = p.s > 0 ? fr.gp + fr.alpha * p.one_minus_s : fr.xp - fr.alpha * p.s;
     const double half_pi = 0.5 * fretting::numbers::pi<double>();
     return (d1 > 0 ? std::atan(r / d1) : half_pi) + (d2 > 0 ? std::atan(r / d2) : half_pi);
 }
@@ -91,17 +101,24 @@ integration_result qags_robust(F&& f, double lo, double hi, tolerances tol) {
     }
 }
 
-/// int over [-1, 0] and [0, 1], each split geometrically towards its end (-1, +1) at distances
-/// 10^k d from it (d = d_lower, d_upper > 0): resolves near-singularities of width d at the
-/// ends, which QAGS alone under-resolves: the kernel 1/(X - s) or ln(X - s) at X = +-(1 + d),
-/// and the boundary layer of K(s) of width (x-+ - alpha)/alpha when the stick zone is next to an
-/// edge. Each piece after the first needs only the relative tolerance of the sum so far.
+/// int_{-1}^{1} f over [-1, 0] and [0, 1], each in the distance v from its end (-1, +1), v in
+/// [0, 1], split geometrically at v = 10^k d (d = d_lower, d_upper > 0): resolves
+/// near-singularities of width d at the ends, which QAGS alone under-resolves: the kernel
+/// 1/(X - s) or ln(X - s) at X = +-(1 + d), and the boundary layer of K(s) of width
+/// ~(x-+ - alpha)^2/alpha^2 when the stick zone is next to an edge. f takes a kernel_point: in
+/// v the abscissas keep their relative resolution down to d (a double s = 1 - v would not below
+/// eps_d, where a 1/(X - s) of X = 1 + 1e-17 is a step function). Each piece after the first
+/// needs only the relative tolerance of the sum so far.
 template <class F>
 integration_result qags_graded(F&& f, double d_lower, double d_upper, tolerances tol) {
     integration_result total{0.0, 0.0, 0};
     for (int side = 0; side < 2; ++side) {
-        const double sgn = side == 0 ? -1.0 : 1.0;
         const double d = side == 0 ? d_lower : d_upper;
+        // s = -1 + v (side 0) or 1 - v (side 1): 1 + s or 1 - s is v exactly
+        const auto g = [&f, side](double v) {
+            const double w = 2.0 - v;
+            return side == 0 ? f(kernel_point{-1.0 + v, w, v}) : f(kernel_point{1.0 - v, v, w});
+        };
         // distances 0 < d < 10 d < ... < 10^(n-1) d < 0.1, then 1
         int n = 0;
         while (n < 400 && d * std::pow(10.0, n) < 0.1) ++n;
@@ -109,11 +126,9 @@ integration_result qags_graded(F&& f, double d_lower, double d_upper, tolerances
             const double outer = k == n ? 1.0 : d * std::pow(10.0, k);
             const double inner = k == 0 ? 0.0 : d * std::pow(10.0, k - 1);
             if (!(outer > inner)) continue;
-            const double a = sgn > 0 ? 1.0 - outer : -1.0 + inner;
-            const double b = sgn > 0 ? 1.0 - inner : -1.0 + outer;
             tolerances t = tol;
             t.epsabs = std::fmax(tol.epsabs, 0.1 * tol.epsrel * std::fabs(total.value));
-            const integration_result r = qags_robust(f, a, b, t);
+            const integration_result r = qags_robust(g, inner, outer, t);
             total.value += r.value;
             total.abserr += r.abserr;
             total.evaluations += r.evaluations;
@@ -122,12 +137,15 @@ integration_result qags_graded(F&& f, double d_lower, double d_upper, tolerances
     return total;
 }
 
-/// Widths of the near-singularities of the stick-zone kernel at s = -1, +1 (see qags_graded).
-inline void kernel_widths(const route_frame& fr, double X, double& d_lower, double& d_upper) {
-    d_lower = (fr.xm - fr.alpha) / fr.alpha;
-    d_upper = (fr.xp - fr.alpha) / fr.alpha;
-    if (X > 0) d_upper = std::fmin(d_upper, X - 1.0);
-    if (X < 0) d_lower = std::fmin(d_lower, -X - 1.0);
+/// Widths of the near-singularities of the stick-zone kernel at s = -1, +1 (see qags_graded):
+/// the boundary layer of K, where alpha sqrt(2 v) ~ x-+ - alpha, and the distance of the kernel's
+/// pole or log singularity X from the zone (X - 1 or -X - 1, passed exactly as dX_upper,
+/// dX_lower where |X| > 1, else a value >= 1).
+inline void kernel_widths(const route_frame& fr, double dX_lower, double dX_upper, double& d_lower,
+                          double& d_upper) {
+    const double bl = fr.gm / fr.alpha, bu = fr.gp / fr.alpha;
+    d_lower = std::fmin(0.5 * bl * bl, dX_lower);
+    d_upper = std::fmin(0.5 * bu * bu, dX_upper);
     d_lower = std::fmax(d_lower, 1e-300);
     d_upper = std::fmax(d_upper, 1e-300);
 }
@@ -147,11 +165,17 @@ inline slip_route_result slip_gradient_route(const stick_zone<double>& s, double
     const double pi = fretting::numbers::pi<double>();
     double stick = 0, err = 0;
     if (fr.alpha > 0.0) {
-        const double X = u / fr.alpha;
+        // X = u/b, |X| > 1; X - s from the distance of X from the zone's end, (|u| - b)/b, and
+        // the exact 1 -+ s of the kernel point
+        const double dX = (std::fabs(u) - fr.alpha) / fr.alpha;
         double dl = 0, du = 0;
-        detail::kernel_widths(fr, X, dl, du);
+        detail::kernel_widths(fr, u < 0 ? dX : 1.0, u > 0 ? dX : 1.0, dl, du);
         const integration_result r = detail::qags_graded(
-            [&](double t) { return detail::stick_kernel(fr, t) / (X - t); }, dl, du, tol);
+            [&](const detail::kernel_point& p) {
+                const double k = detail::stick_kernel(fr, p);
+                return u > 0 ? k / (dX + p.one_minus_s) : -k / (dX + p.one_plus_s);
+            },
+            dl, du, tol);
         stick = 2.0 / (pi * pi) * r.value;
         err = 2.0 / (pi * pi) * r.abserr;
     }
@@ -194,13 +218,15 @@ inline slip_route_result slip_route(const stick_zone<double>& s, double xi,
     if (fr.alpha > 0.0) {
         // ln((X - s)/(Xs - s)) = log1p((X - Xs)/(Xs - s)) with X - Xs = (x - xs)/b formed
         // directly: the plain ratio loses ~1/(X - Xs) next to the stick-zone end.
-        const double Xs = us / fr.alpha, dX = D / fr.alpha;
+        // Xs - s = 1 - s or -(1 + s), exact from the kernel point
+        const double dX = D / fr.alpha;
         double dl = 0, du = 0;
-        detail::kernel_widths(fr, Xs + dX, dl, du);
+        detail::kernel_widths(fr, u < 0 ? -dX : 1.0, u > 0 ? dX : 1.0, dl, du);
         const integration_result r = detail::qags_graded(
-            [&](double t) {
-                const double k = detail::stick_kernel(fr, t);
-                return k == 0.0 ? 0.0 : k * std::log1p(dX / (Xs - t));  // K(+-1) = 0
+            [&](const detail::kernel_point& p) {
+                const double k = detail::stick_kernel(fr, p);
+                const double Xs_minus_s = u > 0 ? p.one_minus_s : -p.one_plus_s;
+                return k == 0.0 ? 0.0 : k * std::log1p(dX / Xs_minus_s);  // K(+-1) = 0
             },
             dl, du, tol);
         value -= 2.0 * fr.alpha / (pi * pi) * r.value;
