@@ -43,6 +43,7 @@
 #include <fretting/gsl/adapter.hpp>
 #include <fretting/stick_zone.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -126,12 +127,16 @@ inline double log_ratio_theta(double alpha, double eps, double th) {
 /// near th = pi they can be formed from pi - th (exact: sin(th/2) = cos((pi - th)/2), ...).
 inline double log_ratio_centred_gaps(double alpha, double gm, double gp, double c, double sn,
                                      double cs) {
-    const double cm = gm + alpha, cp = gp + alpha;  // 1 - eps, 1 + eps
-    const double um = -alpha * c / cm, up = alpha * c / cp;
+    const double cm = gm + alpha, cp = gp + alpha;  // 1 - eps, 1 + eps (> 0 for alpha > 0)
+    const double am = alpha / cm, ap = alpha / cp;  // (ratios first: no underflow of alpha sn^2)
+    const double um = -am * c, up = ap * c;
+    // (on the validity boundary, gap 0, the argument vanishes at the end: kept >= the smallest
+    // normal double, as in log_ratio_theta_gaps)
+    constexpr double tiny = std::numeric_limits<double>::min();
     const double lm =
-        std::abs(um) < 0.5 ? std::log1p(um) : std::log((gm + 2 * alpha * sn * sn) / cm);
+        std::abs(um) < 0.5 ? std::log1p(um) : std::log(std::fmax(gm / cm + 2 * am * sn * sn, tiny));
     const double lp =
-        std::abs(up) < 0.5 ? std::log1p(up) : std::log((gp + 2 * alpha * cs * cs) / cp);
+        std::abs(up) < 0.5 ? std::log1p(up) : std::log(std::fmax(gp / cp + 2 * ap * cs * cs, tiny));
     return lm - lp;
 }
 inline double log_ratio_theta_centred_gaps(double alpha, double gm, double gp, double th) {
@@ -186,6 +191,8 @@ inline integration_result stick_reduction_integral_gaps(double alpha, double gap
     detail::check_gap(fn, "gap_plus", gap_plus);
     const double pi = fretting::numbers::pi<double>();
     const double gm = std::fmax(gap_minus, 0.0), gp = std::fmax(gap_plus, 0.0);
+    // full slip: L is constant, J = 0 (exactly; the centred form would be 0/0 at a gap of 0)
+    if (alpha == 0) return {0.0, 0.0, 0};
     // int s d theta = 0: the constant L(0) is left out (J ~ alpha without cancellation)
     auto f = [=](double th) {
         return -std::cos(th) * detail::log_ratio_theta_centred_gaps(alpha, gm, gp, th);
@@ -264,41 +271,85 @@ inline integration_result tangential_force_quadrature(double alpha, double eps,
 
 /// I(alpha, eps, t) of the paper (the PV integral of eqn 8, log term) times sqrt(1 - t^2),
 /// plus the beta/f term pi lambda PV int ds/(sqrt(1-s^2)(s-t)) (zero analytically), by QAWC
-/// in theta. Returns sqrt(1 - t^2) [I + pi lambda PV...]; 0 at |t| = 1.
+/// in theta, from alpha and the gaps gap_minus = 1 - eps - alpha, gap_plus = 1 + eps - alpha
+/// (>= 0, positive problem; their relative accuracy is kept, as in
+/// stick_reduction_integral_gaps). Returns sqrt(1 - t^2) [I + pi lambda PV...]; 0 at |t| = 1.
+inline integration_result stick_pv_integral_gaps(double alpha, double gap_minus, double gap_plus,
+                                                 double lambda, double t,
+                                                 tolerances tol = {1e-15, 1e-13, 2000}) {
+    constexpr const char* fn = "fretting::gsl::stick_pv_integral_gaps";
+    detail::check_alpha(fn, alpha);
+    detail::check_gap(fn, "gap_minus", gap_minus);
+    detail::check_gap(fn, "gap_plus", gap_plus);
+    detail::check_lambda_finite(fn, lambda);
+    fretting::detail::require(std::isfinite(t) && std::abs(t) <= 1, fn, "t", t, "-1 <= t <= 1");
+    if (std::abs(t) == 1) return {0.0, 0.0, 0};
+    // PV(alpha, eps, lambda; t) = PV(alpha, -eps, -lambda; -t) (s -> -s; the gaps swap):
+    // evaluate with t <= 0 so that theta0 = acos(-t) is small near t = 1 and computed with
+    // relative accuracy (near pi it would carry an absolute error of eps_d pi, fatal at
+    // t = 1 - 1e-12).
+    if (t > 0) return stick_pv_integral_gaps(alpha, gap_plus, gap_minus, -lambda, -t, tol);
+    const double gm = std::fmax(gap_minus, 0.0), gp = std::fmax(gap_plus, 0.0);
+    const double pi = fretting::numbers::pi<double>();
+    const double th0 = std::acos(-t);
+    // sin(th0) / (cos th0 - cos th) = (cot((th - th0)/2) - cot((th + th0)/2)) / 2: the factor
+    // sqrt(1 - t^2) = sin(th0) cancels, and the second cotangent has its pole outside
+    // [0, pi], at -th0 or 2 pi - th0: a QAWC with c outside the interval resolves it as t -> +-1.
+    auto g = [=](double th) {
+        return detail::log_ratio_theta_gaps(alpha, gm, gp, th) + pi * lambda;
+    };
+    auto xcot = [](double d) { return d == 0 ? 1.0 : d * std::cos(d) / std::sin(d); };  // d cot d
+    const double c2 = th0 < 0.5 * pi ? -th0 : 2 * pi - th0;
+    const auto f1 = [=](double th) { return 2 * g(th) * xcot(0.5 * (th - th0)); };
+    const auto f2 = [=](double th) {
+        const double d = 0.5 * (th + th0);
+        const double dc = 0.5 * (th - c2);  // cot(d) = cot(dc), period pi
+        return 2 * g(th) * (dc == 0 ? 1.0 : dc * std::cos(d) / std::sin(d));
+    };
+    // On the validity limit (a gap of 0, or below 1e-32) L has a log singularity at the end
+    // th = 0 (gap_minus) or pi (gap_plus), at which QAWC's subdivision around the pole fails
+    // (GSL_ESING): that end is split off, [0, th0/2] or [(pi + th0)/2, pi], away from the pole,
+    // and integrated by QAGS, whose extrapolation converges to the integral of the gap = 0 limit
+    // (as in stick_reduction_integral_gaps: off by ~2 pi sqrt(2 gap), below 1e-15 there, added to
+    // the estimate). Larger gaps QAWC resolves as it is.
+    constexpr double log_gap = 1e-32;
+    const double lo = gm < log_gap ? 0.5 * th0 : 0.0;
+    const double hi = gp < log_gap ? 0.5 * (pi + th0) : pi;
+    integration_result p1{0, 0, 0}, p2{0, 0, 0};
+    const auto add = [](integration_result& to, const integration_result& r) {
+        to.value += r.value;
+        to.abserr += r.abserr;
+        to.evaluations += r.evaluations;
+    };
+    const std::array<std::array<double, 2>, 2> ends{{{0.0, lo}, {hi, pi}}};
+    for (std::size_t i = 0; i < 2; ++i) {
+        const double a = ends[i][0], b = ends[i][1];
+        if (!(b > a)) continue;
+        const double bias = 2 * pi * std::sqrt(2 * (i == 0 ? gm : gp));
+        const auto run = [&](const auto& h) {
+            integration_result r = detail::accept_roundoff([&] { return qags(h, a, b, tol); });
+            r.abserr += bias;
+            return r;
+        };
+        add(p1, run([=](double th) { return f1(th) / (th - th0); }));
+        add(p2, run([=](double th) { return f2(th) / (th - c2); }));
+    }
+    add(p1, detail::accept_roundoff([&] { return qawc(f1, lo, hi, th0, tol); }));
+    add(p2, detail::accept_roundoff([&] { return qawc(f2, lo, hi, c2, tol); }));
+    return {0.5 * (p1.value - p2.value), 0.5 * (p1.abserr + p2.abserr),
+            p1.evaluations + p2.evaluations};
+}
+
+/// The same from (alpha, eps): the gaps formed as (1 -+ eps) - alpha (an absolute error of about
+/// eps_d, which next to an edge the shear feels like gap^-1/2: stick_pv_integral_gaps there).
 inline integration_result stick_pv_integral(double alpha, double eps, double lambda, double t,
                                             tolerances tol = {1e-15, 1e-13, 2000}) {
     constexpr const char* fn = "fretting::gsl::stick_pv_integral";
     fretting::detail::check_alpha_eps(fn, alpha, eps);
     detail::check_lambda_finite(fn, lambda);
     fretting::detail::require(std::isfinite(t) && std::abs(t) <= 1, fn, "t", t, "-1 <= t <= 1");
-    if (std::abs(t) == 1) return {0.0, 0.0, 0};
-    // PV(alpha, eps, lambda; t) = PV(alpha, -eps, -lambda; -t) (s -> -s): evaluate with t <= 0
-    // so that theta0 = acos(-t) is small near t = 1 and computed with relative accuracy (near
-    // pi it would carry an absolute error of eps_d pi, fatal at t = 1 - 1e-12).
-    if (t > 0) return stick_pv_integral(alpha, -eps, -lambda, -t, tol);
-    const double pi = fretting::numbers::pi<double>();
-    const double th0 = std::acos(-t);
-    // sin(th0) / (cos th0 - cos th) = (cot((th - th0)/2) - cot((th + th0)/2)) / 2: the factor
-    // sqrt(1 - t^2) = sin(th0) cancels, and the second cotangent has its pole outside
-    // [0, pi], at -th0 or 2 pi - th0: a QAWC with c outside the interval resolves it as t -> +-1.
-    auto g = [=](double th) { return detail::log_ratio_theta(alpha, eps, th) + pi * lambda; };
-    auto xcot = [](double d) { return d == 0 ? 1.0 : d * std::cos(d) / std::sin(d); };  // d cot d
-    const double c2 = th0 < 0.5 * pi ? -th0 : 2 * pi - th0;
-    integration_result p1 = detail::accept_roundoff([&] {
-        return qawc([=](double th) { return 2 * g(th) * xcot(0.5 * (th - th0)); }, 0.0, pi, th0,
-                    tol);
-    });
-    integration_result p2 = detail::accept_roundoff([&] {
-        return qawc(
-            [=](double th) {
-                const double d = 0.5 * (th + th0);
-                const double dc = 0.5 * (th - c2);  // cot(d) = cot(dc), period pi
-                return 2 * g(th) * (dc == 0 ? 1.0 : dc * std::cos(d) / std::sin(d));
-            },
-            0.0, pi, c2, tol);
-    });
-    return {0.5 * (p1.value - p2.value), 0.5 * (p1.abserr + p2.abserr),
-            p1.evaluations + p2.evaluations};
+    return stick_pv_integral_gaps(alpha, std::fmax((1 - eps) - alpha, 0.0),
+                                  std::fmax((1 + eps) - alpha, 0.0), lambda, t, tol);
 }
 
 /// q/(f p0) of the positive problem at the stick-zone coordinate t from eqn (8):
@@ -310,6 +361,20 @@ inline integration_result shear_route(double alpha, double eps, double lambda, d
     detail::check_lambda_finite(fn, lambda);
     const double pi = fretting::numbers::pi<double>();
     integration_result r = stick_pv_integral(alpha, eps, lambda, t, tol);
+    return {1 - r.value / (pi * pi), r.abserr / (pi * pi), r.evaluations};
+}
+
+/// Eqn (8) as shear_route, from alpha and the gaps gap_minus = 1 - eps - alpha, gap_plus =
+/// 1 + eps - alpha of the positive problem (>= 0; as tangential_force_quadrature_gaps): next to
+/// a contact edge the shear depends on the near-side gap like gap^-1/2, and the gaps formed from
+/// a rounded (alpha, eps) carry an absolute error of about eps_d; given with their relative
+/// accuracy (gsl::route_stick_zone::gap, near_gap_from_consistency) the route keeps its accuracy
+/// up to the validity limit.
+inline integration_result shear_route_gaps(double alpha, double gap_minus, double gap_plus,
+                                           double lambda, double t,
+                                           tolerances tol = {1e-15, 1e-13, 2000}) {
+    const double pi = fretting::numbers::pi<double>();
+    integration_result r = stick_pv_integral_gaps(alpha, gap_minus, gap_plus, lambda, t, tol);
     return {1 - r.value / (pi * pi), r.abserr / (pi * pi), r.evaluations};
 }
 
