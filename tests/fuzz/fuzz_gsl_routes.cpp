@@ -18,11 +18,13 @@
 #include <fretting/gsl.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <optional>
 
@@ -58,6 +60,19 @@ void check_close(double route, double abserr, double closed, double scale, const
 struct gsl_failures {
     long count = 0;
     long calls = 0;
+    // per route: the calls and the gsl_error among them (a few dozen routes at most)
+    struct tally {
+        const char* route;
+        long calls, errors;
+    };
+    std::array<tally, 32> routes{};
+    std::size_t n_routes = 0;
+    tally& of(const char* route) {
+        for (std::size_t i = 0; i < n_routes; ++i)
+            if (std::strcmp(routes[i].route, route) == 0) return routes[i];
+        if (n_routes < routes.size()) routes[n_routes++] = {route, 0, 0};
+        return routes[n_routes - 1];  // (the last entry collects any beyond 32)
+    }
     // the open finding of the cycle route (docs/robustness.md): a half-cycle of a periodic run
     // whose end conditions hold (residual < 1e-10) at a stick zone other than the closed form's
     long cycle_zone = 0;
@@ -67,13 +82,16 @@ gsl_failures failures;
 void print_failures() {
     std::fprintf(stderr, "fuzz_gsl_routes: %ld gsl_error of %ld route calls on valid input\n",
                  failures.count, failures.calls);
+    for (std::size_t i = 0; i < failures.n_routes; ++i)
+        std::fprintf(stderr, "fuzz_gsl_routes:   %s: %ld gsl_error of %ld calls\n",
+                     failures.routes[i].route, failures.routes[i].errors, failures.routes[i].calls);
     std::fprintf(stderr,
                  "fuzz_gsl_routes: %ld of %ld periodic cycle runs with a steady zone off the "
                  "closed form (the open finding of the cycle route)\n",
                  failures.cycle_zone, failures.cycle_runs);
 }
-/// Runs a route: true if it returned, false if it threw gsl_error (recorded); an input_error or
-/// any other exception propagates to accepted().
+/// FRETTING_FUZZ_STATS set: the counts at exit and the first 20 gsl_error with their inputs
+/// (FRETTING_FUZZ_STATS=all: every one).
 bool stats_on() {
     static const bool on = [] {
         const bool set = std::getenv("FRETTING_FUZZ_STATS") != nullptr;
@@ -82,22 +100,52 @@ bool stats_on() {
     }();
     return on;
 }
+bool print_all() {
+    static const bool all = [] {
+        const char* v = std::getenv("FRETTING_FUZZ_STATS");
+        return v != nullptr && std::strcmp(v, "all") == 0;
+    }();
+    return all;
+}
+/// Runs a route: true if it returned, false if it threw gsl_error (recorded under `route`); an
+/// input_error or any other exception propagates to accepted().
 template <class F>
-bool converged(F&& call) {
+bool converged(const char* route, F&& call) {
     const bool stats = stats_on();
     ++failures.calls;
+    gsl_failures::tally& t = failures.of(route);
+    ++t.calls;
     try {
         call();
         return true;
     } catch (const fg::gsl_error& e) {
-        if (++failures.count <= 20 && stats) {
-            std::fprintf(stderr, "gsl_error in %s: %s\n  args:", current.entry, e.what());
+        ++t.errors;
+        if ((++failures.count <= 20 || print_all()) && stats) {
+            std::fprintf(stderr, "gsl_error in %s (%s): %s\n  args:", route, current.entry,
+                         e.what());
             for (std::size_t i = 0; i < current.count; ++i)
                 std::fprintf(stderr, " %.17Lg", current.args[i]);
             std::fprintf(stderr, "\n");
         }
         return false;
     }
+}
+
+/// Runs a route that must converge on valid input (the quadratures of the slip, the stresses and
+/// eqns (8), (12): their gsl_error on valid input were findings, fixed): a gsl_error is a
+/// failure. Counted like converged; returns true.
+template <class F>
+bool must_converge(const char* route, F&& call) {
+    (void)stats_on();
+    ++failures.calls;
+    ++failures.of(route).calls;
+    try {
+        call();
+    } catch (const fg::gsl_error& e) {
+        std::fprintf(stderr, "gsl_error in %s: %s\n", route, e.what());
+        fuzz::fail("the route converges on valid input (no gsl_error)", __LINE__);
+    }
+    return true;
 }
 
 /// A load (tau, beta/f, bulk term) read from the input: often valid, near the validity limit,
@@ -144,6 +192,31 @@ bool resolvable(const load& l) {
            1 - std::abs(s.eps()) - s.alpha() >= 1e-10;
 }
 
+/// The gaps of the positive problem, gm = 1 - eps - alpha, gp = 1 + eps - alpha, of a valid load
+/// with their relative accuracy (1 -+ eps - alpha from a rounded eps and alpha would carry an
+/// absolute error of about eps_d): with |tau| = cos a, L = cos b the near-side gap is
+/// 1 - cos(a - b) = (|tau| - L)^2 / (1 - |tau| L + sqrt((1 - tau^2)(1 - L^2))), |tau| - L exact,
+/// the far side (|tau| + L)^2 / (1 + |tau| L + sqrt(...)); the near side is gp for lambda < 0.
+struct zone_gaps {
+    double gm, gp;
+};
+zone_gaps gaps_of(const load& l) {
+    const fr::load_check<double> c = fr::classify_load(l.tau, l.bof, l.bulk);
+    const double t = std::abs(l.tau), L = c.validity_limit;
+    const double root = std::sqrt((1 - t) * (1 + t) * ((1 - L) * (1 + L)));
+    const double d = (t - L) * (t - L) / (((1 - t) + t * (1 - L)) + root);
+    const double D = (t + L) * (t + L) / ((1 + t * L) + root);
+    return c.lambda < 0 ? zone_gaps{D, d} : zone_gaps{d, D};
+}
+
+/// With the gaps given (gsl::shear_route_gaps, tangential_force_quadrature_gaps,
+/// specimen_stress_quadrature_gaps) the routes keep their accuracy up to the validity limit: all
+/// valid loads with alpha >= 1e-6 (near full slip the zone is narrower than the routes' grids).
+bool resolvable_with_gaps(const load& l) {
+    if (!fr::classify_load(l.tau, l.bof, l.bulk).ok()) return false;
+    return fr::solve_stick_zone(l.tau, l.bof, l.bulk).alpha() >= 1e-6;
+}
+
 // ----------------------------------------------------------------------------- stick zone
 
 void fuzz_stick_zone_route(reader& in) {
@@ -154,8 +227,9 @@ void fuzz_stick_zone_route(reader& in) {
     bool conv = true;
     FUZZ_CHECK(accepted(
                    [&] {
-                       conv =
-                           converged([&] { r = fg::solve_stick_zone_route(l.tau, l.bof, l.bulk); });
+                       conv = converged("solve_stick_zone_route", [&] {
+                           r = fg::solve_stick_zone_route(l.tau, l.bof, l.bulk);
+                       });
                    },
                    "fretting::gsl::solve_stick_zone_route",
                    {"tau", "beta_over_f", "bulk_term", "beta_over_f + bulk_term"}) == c.ok());
@@ -180,8 +254,12 @@ void fuzz_quadratures(reader& in) {
         fr::classify_load(1.0, l.bof, l.bulk).status != fr::load_status::lambda_too_large &&
         finite(lambda);
     bool conv = true;
-    FUZZ_CHECK(accepted([&] { conv = converged([&] { amax = fg::alpha_max_route(lambda); }); },
-                        "fretting::gsl::alpha_max_route", {"lambda"}) == lam_ok);
+    FUZZ_CHECK(accepted(
+                   [&] {
+                       conv = converged("alpha_max_route",
+                                        [&] { amax = fg::alpha_max_route(lambda); });
+                   },
+                   "fretting::gsl::alpha_max_route", {"lambda"}) == lam_ok);
     if (lam_ok && conv) {
         const double L = fr::validity_limit(lambda);
         const double closed =
@@ -190,23 +268,46 @@ void fuzz_quadratures(reader& in) {
         CHECK_CLOSE(amax, 0.0, closed, 1.0);
     }
     if (!c.ok()) return;
-    if (!resolvable(l)) return;
+    // the (alpha, eps) forms within their gates (resolvable), the gap forms on all zones
+    if (!resolvable_with_gaps(l)) return;
+    const bool res = resolvable(l);
     const fr::stick_zone<double> s = fr::solve_stick_zone(l.tau, l.bof, l.bulk);
     const double alpha = s.alpha(), eps = s.eps();
+    const zone_gaps g = gaps_of(l);
     // eqn (12): 1 - |tau| as J, the tangential force coefficient
+    const double coeff = fr::tangential_force_coefficient(alpha, eps);
     fr::gsl::integration_result J{0, 0, 0};
-    FUZZ_CHECK(accepted(
-        [&] { conv = converged([&] { J = fg::tangential_force_quadrature(alpha, eps); }); },
-        "fretting::gsl::tangential_force_quadrature"));
-    if (conv) CHECK_CLOSE(J.value, J.abserr, fr::tangential_force_coefficient(alpha, eps), 1.0);
-    // eqn (10a): eps from alpha and lambda (the near-side gap, accurate to the edge)
-    if (alpha > 0 && alpha < 1) {
-        fr::gsl::root_result e{0, 0, 0, 0};
+    if (res) {
         FUZZ_CHECK(accepted(
-            [&] { conv = converged([&] { e = fg::eps_from_consistency(alpha, lambda); }); },
+            [&] {
+                must_converge("tangential_force_quadrature",
+                              [&] { J = fg::tangential_force_quadrature(alpha, eps); });
+            },
+            "fretting::gsl::tangential_force_quadrature"));
+        CHECK_CLOSE(J.value, J.abserr, coeff, 1.0);
+    }
+    FUZZ_CHECK(accepted(
+        [&] {
+            must_converge("tangential_force_quadrature_gaps",
+                          [&] { J = fg::tangential_force_quadrature_gaps(alpha, g.gm, g.gp); });
+        },
+        "fretting::gsl::tangential_force_quadrature_gaps"));
+    // (against |tau| itself, the coefficient the zone was solved for: near complete stick
+    // tangential_force_coefficient(alpha, eps) is ill-conditioned in the rounded alpha, e.g.
+    // tau = 1.8e-32 gives 1.49e-8 there, the gap form 3.3e-16 +- 1.2e-14)
+    CHECK_CLOSE(J.value, J.abserr, std::abs(l.tau), 1.0);
+    // eqn (10a): eps from alpha and lambda (the near-side gap, accurate to the edge)
+    if (res && alpha > 0 && alpha < 1) {
+        fr::gsl::root_result e{0, 0, 0, 0};
+        bool conv_e = true;
+        FUZZ_CHECK(accepted(
+            [&] {
+                conv_e = converged("eps_from_consistency",
+                                   [&] { e = fg::eps_from_consistency(alpha, lambda); });
+            },
             "fretting::gsl::eps_from_consistency"));
         // (the positive problem's eccentricity: eps of the zone times the sign of tau)
-        if (conv) CHECK_CLOSE(e.root, std::abs(e.upper - e.lower), l.tau < 0 ? -eps : eps, 1.0);
+        if (conv_e) CHECK_CLOSE(e.root, std::abs(e.upper - e.lower), l.tau < 0 ? -eps : eps, 1.0);
     }
     // eqn (8) at the stick-zone coordinate t: q of the positive problem
     const double t = in.real(-1.0, 1.0);
@@ -214,25 +315,42 @@ void fuzz_quadratures(reader& in) {
     fr::gsl::integration_result q{0, 0, 0};
     // (both of the positive problem: the eccentricity times the sign of tau)
     const double eps_pos = l.tau < 0 ? -eps : eps;
-    const bool q_acc =
-        accepted([&] { conv = converged([&] { q = fg::shear_route(alpha, eps_pos, lambda, t); }); },
-                 nullptr, {"t", "alpha", "eps", "lambda"});
-    if (!t_ok) FUZZ_CHECK(!q_acc || (finite(t) && std::abs(t) <= 1));
-    // (compared for |t| <= 1 - 1e-6: next to the stick zone's upper end the route loses
-    // accuracy its estimate does not see; lambda = -0.1855, tau = 0.2835, t = 1 - 1e-k: route -
-    // closed form -1.6e-11 (k = 3), -5.1e-10 (6), -4.5e-9 (8), -7.2e-9 (9), up to 3.3e-8 in the
-    // fuzzer, with abserr ~1e-12; docs/robustness.md, open findings)
-    if (q_acc && conv && t_ok && alpha > 0 && std::abs(t) <= 1 - 1e-6) {
-        const double closed = fr::stick_zone_shear(s, t);
-        CHECK_CLOSE(q.value, q.abserr, closed, 1.0);
+    const double closed = t_ok && alpha > 0 ? fr::stick_zone_shear(s, t) : 0.0;
+    if (res) {
+        const bool q_acc = accepted(
+            [&] {
+                must_converge("shear_route",
+                              [&] { q = fg::shear_route(alpha, eps_pos, lambda, t); });
+            },
+            nullptr, {"t", "alpha", "eps", "lambda"});
+        if (!t_ok) FUZZ_CHECK(!q_acc || (finite(t) && std::abs(t) <= 1));
+        // (compared for |t| <= 1 - 1e-6: next to the end of the zone nearer to an edge the
+        // shear depends on the near-side gap like gap^-1/2, and (alpha, eps) carry that gap with
+        // an absolute error of about eps_d, which the estimate cannot see: lambda = -0.1855, tau
+        // = 0.2835 (gap 4.7e-9), t = 1 - 1e-k: route - closed form 2.1e-11 (k = 3), 6.6e-10 (6),
+        // 4.4e-9 (8); the gap form below agrees to 1e-14 there)
+        if (q_acc && t_ok && alpha > 0 && std::abs(t) <= 1 - 1e-6)
+            CHECK_CLOSE(q.value, q.abserr, closed, 1.0);
     }
+    // the gap form at every |t| < 1 and every zone (gaps with their relative accuracy)
+    const bool qg_acc = accepted(
+        [&] {
+            must_converge("shear_route_gaps",
+                          [&] { q = fg::shear_route_gaps(alpha, g.gm, g.gp, lambda, t); });
+        },
+        nullptr, {"t", "alpha", "gap_minus", "gap_plus", "lambda"});
+    FUZZ_CHECK(qg_acc == (finite(t) && std::abs(t) <= 1));
+    if (qg_acc && t_ok && alpha > 0) CHECK_CLOSE(q.value, q.abserr, closed, 1.0);
     // the argument checks of the routes: a bad alpha or eps is refused, never integrated
     const double a2 = in.real(0.0, 1.0), e2 = in.real(-1.0, 1.0);
     const bool ae = finite(a2) && a2 >= 0 && a2 <= 1 && finite(e2) && std::abs(e2) <= 1 - a2;
-    FUZZ_CHECK(
-        accepted([&] { (void)converged([&] { (void)fg::tangential_force_quadrature(a2, e2); }); },
-                 "fretting::gsl::tangential_force_quadrature", {"alpha", "eps"}) ||
-        !ae);
+    FUZZ_CHECK(accepted(
+                   [&] {
+                       (void)must_converge("tangential_force_quadrature",
+                                           [&] { (void)fg::tangential_force_quadrature(a2, e2); });
+                   },
+                   "fretting::gsl::tangential_force_quadrature", {"alpha", "eps"}) ||
+               !ae);
     // (the core's check_alpha_eps accepts |eps| up to 1 - alpha plus a rounding slack)
     const bool bad = !(finite(a2) && a2 >= 0 && a2 <= 1 && finite(e2) && std::abs(e2) <= 1 &&
                        std::abs(e2) <= (1 - a2) + 8 * eps_d);
@@ -251,29 +369,41 @@ void fuzz_slip_routes(reader& in) {
     const double xi = in.flag() ? (in.flag() ? s.lower() : s.upper()) : in.real(-1.0, 1.0);
     const bool inside = finite(xi) && std::abs(xi) <= 1;
     fg::slip_route_result g{0, 0}, dg{0, 0};
-    // with an absolute floor: at a stick-zone end g = 0, where the default (relative only,
-    // epsabs = 0) cannot be met and GSL reports a singularity (GSL_ESING)
-    const fg::tolerances tol{1e-15, 1e-12, 1000};
-    bool conv = true, conv_dg = true, conv_e = true;
-    FUZZ_CHECK(accepted([&] { conv = converged([&] { g = fg::slip_route(s, xi, tol); }); },
-                        "fretting::gsl::slip_route", {"xi"}) == inside);
+    // the default tolerance (relative only, epsabs = 0; at a stick-zone end g = 0) or one with
+    // an absolute floor
+    const fg::tolerances tol =
+        in.flag() ? fg::tolerances{1e-15, 1e-12, 1000} : fg::tolerances{0.0, 1e-12, 1000};
+    FUZZ_CHECK(
+        accepted([&] { must_converge("slip_route", [&] { g = fg::slip_route(s, xi, tol); }); },
+                 "fretting::gsl::slip_route", {"xi"}) == inside);
     const bool grad_ok = inside && std::abs(xi) < 1;
-    const bool dg_acc =
-        accepted([&] { conv_dg = converged([&] { dg = fg::slip_gradient_route(s, xi, tol); }); },
-                 "fretting::gsl::slip_gradient_route", {"xi"});
+    const bool dg_acc = accepted(
+        [&] {
+            must_converge("slip_gradient_route", [&] { dg = fg::slip_gradient_route(s, xi, tol); });
+        },
+        "fretting::gsl::slip_gradient_route", {"xi"});
     FUZZ_CHECK(dg_acc == grad_ok || (dg_acc && inside));
     const fr::edge_slips<double> e = fr::edge_slip(s);
     const double scale = std::abs(e.leading) + std::abs(e.trailing);
-    if (inside && conv) CHECK_CLOSE(g.value, g.abserr, fr::slip(s, xi), scale);
-    if (dg_acc && conv_dg && grad_ok) {
+    if (inside) CHECK_CLOSE(g.value, g.abserr, fr::slip(s, xi), scale);
+    if (dg_acc && grad_ok) {
         const double closed = fr::slip_gradient(s, xi);
-        // the log singularity at the edges: the scale of the gradient there
-        CHECK_CLOSE(dg.value, dg.abserr, closed, std::abs(closed));
+        // the log singularity at the edges: the scale of the gradient there. In the slip zone
+        // next to an edge where the near-side gap g is tiny the gradient depends on the zone's
+        // rounding like eps_d/g (the long double zone of the same load differs from both by
+        // that): lambda = 1.356, tau = -0.97216 (alpha 0.0549, g 2.3e-10), 1e-13 to 5e-11 from
+        // the zone's end: closed form - route 1.1e-7 .. 1.4e-7 (the route's value unchanged with
+        // finer grading and tolerance; 5e-13 from the closed form's other branch beyond 6e-11;
+        // lambda = 1.306, tau = -0.96750, g 2.7e-10: 9e-8): allowed as 16 eps_d/g (1 + |grad|).
+        const zone_gaps zg = gaps_of(l);
+        const double cond = 16 * eps_d / std::fmin(zg.gm, zg.gp);
+        CHECK_CLOSE(dg.value, dg.abserr, closed,
+                    std::max(std::abs(closed), 1e8 * cond * (1 + std::abs(closed))));
     }
     fr::edge_slips<double> er{};
-    FUZZ_CHECK(accepted([&] { conv_e = converged([&] { er = fg::edge_slip_route(s, tol); }); },
-                        "fretting::gsl::edge_slip_route"));
-    if (!conv_e) return;
+    FUZZ_CHECK(accepted(
+        [&] { must_converge("edge_slip_route", [&] { er = fg::edge_slip_route(s, tol); }); },
+        "fretting::gsl::edge_slip_route"));
     CHECK_CLOSE(er.leading, 0.0, e.leading, scale);
     CHECK_CLOSE(er.trailing, 0.0, e.trailing, scale);
 }
@@ -290,34 +420,57 @@ void fuzz_stress_route(reader& in) {
     const double b = in.flag() ? in.real(-2.0, 2.0) : 0.0;
     // y > 0 (the quadrature's domain: on the surface the shear's Cauchy kernel is singular)
     const bool ok = finite(f) && f > 0 && finite(xi) && finite(y) && y > 0 && finite(b);
-    fg::stress_quadrature_result r{};
-    bool conv = true;
+    fg::stress_quadrature_result r{}, rg{};
+    const fr::bulk_stress_over_p0<double> bs{b};
     const bool acc = accepted(
         [&] {
-            conv = converged([&] {
-                r = fg::specimen_stress_quadrature(s, f, fr::bulk_stress_over_p0<double>{b}, xi, y);
-            });
+            must_converge("specimen_stress_quadrature",
+                          [&] { r = fg::specimen_stress_quadrature(s, f, bs, xi, y); });
         },
         "fretting::gsl::specimen_stress_quadrature", {"f", "xi", "y", "bulk_stress"});
-    if (!ok) {
-        FUZZ_CHECK(!acc);
-        return;
-    }
-    // moderate points: the quadrature's breakpoints resolve depths down to 1e-6 and positions
-    // within 1e3 (outside, the far field ~ 1/r)
-    const bool moderate = f <= 1e3 && std::abs(xi) <= 1e3 && y >= 1e-6 && y <= 1e3;
-    FUZZ_CHECK(acc || !moderate);
-    if (!acc || !moderate || !conv) return;
+    // the gap form: the pad-frame gaps 1 + lower, 1 - upper with their relative accuracy
+    const zone_gaps g = gaps_of(l);
+    const bool positive = !(l.tau < 0);
+    const double g_lo = positive ? g.gm : g.gp, g_hi = positive ? g.gp : g.gm;
+    const bool acc_g = accepted(
+        [&] {
+            must_converge("specimen_stress_quadrature_gaps", [&] {
+                rg = fg::specimen_stress_quadrature_gaps(s, g_lo, g_hi, f, bs, xi, y);
+            });
+        },
+        "fretting::gsl::specimen_stress_quadrature_gaps", {"f", "xi", "y", "bulk_stress"});
+    FUZZ_CHECK(acc == ok && acc_g == ok);
+    if (!ok) return;
+    // Any point (xi, y > 0): the route integrates every piece in the distance from its end
+    // nearer to xi and in units of its distance from the point. Values compared for f <= 1e3
+    // (beyond, the stresses ~ f overflow first in the closed form's intermediate terms).
+    if (!(f <= 1e3)) return;
     FUZZ_CHECK(finite(r.value.xx) && finite(r.value.yy) && finite(r.value.xy));
-    // (the route's eqn (9) from (alpha, eps), as eqn (8) in resolvable: within 1e-10 of an edge
-    // the rounding of the near-side gap moves it erratically; on the validity limit, lambda =
-    // -1.3073, f = 1.14, xi = 0.99, y = 1e-4: route - closed form -2.5e-8, 1.1e-11, -2.0e-8 for
-    // tau = L + 0, 1e-12, 1e-10 (gaps +-4e-17), -1.3e-9 at a gap of 8e-16, -5.5e-10 at 7.9e-12,
-    // 3e-13 at 7.9e-8, while the closed form moves smoothly)
-    if (1 - std::abs(s.eps()) - s.alpha() < 1e-10) return;
-    const fr::stress_state<double> c =
-        fr::specimen_stress(s, f, fr::bulk_stress_over_p0<double>{b}, xi, y);
+    FUZZ_CHECK(finite(rg.value.xx) && finite(rg.value.yy) && finite(rg.value.xy));
+    const fr::stress_state<double> c = fr::specimen_stress(s, f, bs, xi, y);
     const double scale = 1 + f + std::abs(b);
+    // (the closed form's zone carries its near-side gap to about eps_d: where the gap is below
+    // 1e-10 the shear next to that edge differs from the exact one over a width ~1e-16, felt
+    // at points closer than ~1e-6 to the edge: e.g. on the validity limit, lambda = -1.3073,
+    // f = 2, tau 4e-16 above it (gap 1.5e-30), xi = 1, y = 4.9e-324: gap form 864.5, closed
+    // form 903.4, the log singularity (2 f/pi) ln(w/y) of a step of the shear of width w =
+    // 1e-30 or ~1e-15)
+    // (near complete stick both gaps are tiny: tau = -1e-20, beta/f = 1e-300, f = 0.765,
+    // xi = -1, y = 1e-100: gap form 94.23, closed form 94.06, both the log singularity of the
+    // slip zone, of width 5e-41 or the zone's ulp; at tau = -1.6e-300 (alpha = 1): -0.5 and
+    // -0.838)
+    const bool near_lo = g_lo < 1e-10 && std::hypot(xi + 1, y) < 1e-6;
+    const bool near_hi = g_hi < 1e-10 && std::hypot(xi - 1, y) < 1e-6;
+    if (near_lo || near_hi) return;
+    CHECK_CLOSE(rg.value.xx, rg.abserr.xx, c.xx, scale);
+    CHECK_CLOSE(rg.value.yy, rg.abserr.yy, c.yy, scale);
+    CHECK_CLOSE(rg.value.xy, rg.abserr.xy, c.xy, scale);
+    // (the route's eqn (9) from (alpha, eps): within 1e-10 of an edge the rounding of the
+    // near-side gap moves it erratically; on the validity limit, lambda = -1.3073, f = 1.14, xi =
+    // 0.99, y = 1e-4: route - closed form -2.5e-8, 1.1e-11, -2.0e-8 for tau = L + 0, 1e-12,
+    // 1e-10 (gaps +-4e-17), -1.3e-9 at a gap of 8e-16, -5.5e-10 at 7.9e-12, 3e-13 at 7.9e-8,
+    // while the closed form and the gap form move smoothly)
+    if (1 - std::abs(s.eps()) - s.alpha() < 1e-10) return;
     CHECK_CLOSE(r.value.xx, r.abserr.xx, c.xx, scale);
     CHECK_CLOSE(r.value.yy, r.abserr.yy, c.yy, scale);
     CHECK_CLOSE(r.value.xy, r.abserr.xy, c.xy, scale);
@@ -335,8 +488,11 @@ void fuzz_inverse_routes(reader& in) {
     const bool c_ok =
         accepted([&] { rc = fr::slip_amplitude_range(l); }, "fretting::slip_amplitude_range");
     bool conv = true;
-    const bool g_ok = accepted([&] { conv = converged([&] { rg = fg::slip_amplitude_range(l); }); },
-                               "fretting::gsl::slip_amplitude_range");
+    const bool g_ok = accepted(
+        [&] {
+            conv = converged("slip_amplitude_range", [&] { rg = fg::slip_amplitude_range(l); });
+        },
+        "fretting::gsl::slip_amplitude_range");
     FUZZ_CHECK(c_ok == g_ok);  // one rule: make_inverse_setup
     if (!c_ok || !conv) return;
     // the same bracket, the roots by different solvers: f_max to its tolerance
@@ -356,9 +512,12 @@ void fuzz_inverse_routes(reader& in) {
     double fc = 0, fgv = 0;
     const bool bc = accepted([&] { fc = fr::friction_from_slip_amplitude(l, ac); },
                              "fretting::friction_from_slip_amplitude");
-    const bool bg =
-        accepted([&] { conv = converged([&] { fgv = fg::friction_from_slip_amplitude(l, ac); }); },
-                 "fretting::gsl::friction_from_slip_amplitude");
+    const bool bg = accepted(
+        [&] {
+            conv = converged("friction_from_slip_amplitude",
+                             [&] { fgv = fg::friction_from_slip_amplitude(l, ac); });
+        },
+        "fretting::gsl::friction_from_slip_amplitude");
     // (the two f_max are roots by different solvers, each walked to an f the contact accepts:
     // the validity rule is not monotone in f at the ulp level, and they can differ by a few
     // ulps (3.3223642942867664 and ...673, with the amplitudes there 0.047858203534375872 and
@@ -394,9 +553,9 @@ void fuzz_cycle_route(reader& in) {
             cc.status == fr::cycle_status::no_amplitude ||
             cc.status == fr::cycle_status::pad_slides ||
             cc.status == fr::cycle_status::first_loading_invalid)
-            FUZZ_CHECK(
-                !accepted([&] { (void)converged([&] { (void)fg::run_cycle(tau0, bof, S); }); },
-                          "fretting::gsl::run_cycle"));
+            FUZZ_CHECK(!accepted(
+                [&] { (void)converged("run_cycle", [&] { (void)fg::run_cycle(tau0, bof, S); }); },
+                "fretting::gsl::run_cycle"));
         return;
     }
     // moderate loads only: the route resolves zones down to widths of 1e-6 (its grids)
@@ -404,9 +563,9 @@ void fuzz_cycle_route(reader& in) {
     const fr::steady_cycle<double> c = fr::solve_steady_cycle(tau0, bof, S);
     std::optional<fg::cycle_run> run;
     bool conv = true;
-    FUZZ_CHECK(
-        accepted([&] { conv = converged([&] { run.emplace(fg::run_cycle(tau0, bof, S)); }); },
-                 "fretting::gsl::run_cycle"));
+    FUZZ_CHECK(accepted(
+        [&] { conv = converged("run_cycle", [&] { run.emplace(fg::run_cycle(tau0, bof, S)); }); },
+        "fretting::gsl::run_cycle"));
     if (!conv) return;
     FUZZ_CHECK(run->closed_form());
     FUZZ_CHECK(finite(run->lower()) && finite(run->upper()) && run->lower() <= run->upper());
@@ -431,7 +590,11 @@ void fuzz_cycle_route(reader& in) {
     if (!(f >= 0.1 && f <= 1.5)) return;
     std::optional<fg::route_cycle_fatigue> F;
     FUZZ_CHECK(accepted(
-        [&] { conv = converged([&] { F.emplace(fg::solve_cycle_fatigue(c, f)); }); }, nullptr));
+        [&] {
+            conv =
+                converged("solve_cycle_fatigue", [&] { F.emplace(fg::solve_cycle_fatigue(c, f)); });
+        },
+        nullptr));
     if (!conv) return;
     const double xi = in.real(-1.0, 1.0);
     if (!(finite(xi) && std::abs(xi) <= 1)) return;

@@ -193,6 +193,48 @@ gsl["regression-stress-route-gap-rounding"] = base64.b64decode(
 gsl["regression-inverse-f-max-ulps"] = base64.b64decode(
     "BAEBAAAh6zJtaW4gdC5oaXMgcHJlY2lzaW9uAQAADTqnsNaSIJkeAGBgAABNHUv66esxbWluIHQuaAI=")
 
+# the slip routes at an end of the stick zone with the default tolerance (gsl_error GSL_ESING,
+# GSL_EROUND: a double s = 1 - v did not resolve the kernel's pole at X = 1 + 1e-17): load mode 0,
+# beta/f = -1.7744, tau = 0.99249, xi at the lower, then the upper end, epsabs = 0
+for which, name in ((1, "lower"), (0, "upper")):
+    gsl[f"regression-slip-route-zone-end-{name}"] = (
+        bytes([2]) + byte(0) + raw(-1.7744013051756524) + byte(0) + raw(0.99248545234093988)
+        + byte(1) + byte(which) + byte(0))
+
+# eqn (12) by quadrature at full slip next to an edge (alpha = 0, eps = -1: the centred
+# logarithm was 0/0, gsl_error GSL_EBADFUNC), as the argument check's second call
+gsl["regression-force-quadrature-full-slip-edge"] = (
+    bytes([1]) + byte(0) + raw(0.1) + byte(0) + raw(0.5) + raw(0.3) + raw(0.0) + raw(-1.0))
+
+# the stress quadrature at tiny depths (gsl_error GSL_EDIVERGE: values near the underflow
+# threshold) and next to complete stick (GSL_EROUND: the cusps of eqn (9) at the zone's ends)
+gsl["regression-stress-route-depth-1e-302"] = (
+    bytes([3]) + byte(0) + raw(-0.986990114624595626935) + byte(1) + raw(-0.494901661837430228985)
+    + raw(-0.98116083562933476) + raw(0.6) + raw(0.3) + raw(1e-302) + byte(0))
+gsl["regression-stress-route-depth-1e-174"] = (
+    bytes([3]) + byte(0) + raw(-0.11) + byte(0) + raw(0.5) + raw(0.6) + raw(2.0) + raw(1e-174)
+    + byte(0))
+gsl["regression-stress-route-near-complete-stick"] = (
+    bytes([3]) + byte(0) + raw(-0.0) + byte(1) + raw(4.91595029721664587121e-151)
+    + raw(0.000686705452093594459484) + raw(0.0500000000001108446668)
+    + raw(-0.207847595203993762425) + raw(2.37270944571719599736) + byte(0))
+
+# eqn (8) from the gaps next to the zone's end nearer to an edge (shear_route from (alpha, eps)
+# is off there by 4.4e-9 at t = 1 - 1e-8) and on the validity limit (gap 0: GSL_ESING of the
+# QAWC until its log-singular end was split off)
+gsl["regression-shear-route-gaps-upper-end"] = (
+    bytes([1]) + byte(0) + raw(-0.1855) + byte(0) + raw(0.2835) + raw(1 - 1e-8) + raw(0.5)
+    + raw(0.1))
+gsl["regression-shear-route-gaps-on-limit"] = (
+    bytes([1]) + byte(0) + raw(1.96287878327507980813) + byte(1) + raw(0.458868541719737343954)
+    + raw(0.999007707558114521618) + raw(0.860111441002743504214) + raw(0.5) + raw(0.1))
+
+# the stress quadrature from the gaps on the validity limit (load mode 2: tau = L exactly;
+# lambda = -1.3073, f = 1.14, xi = 0.99, y = 1e-4)
+gsl["regression-stress-route-gaps-on-limit"] = (
+    bytes([3]) + byte(2) + raw(-1.3073469480171358) + byte(0) + raw(0.5) + byte(0) + byte(0)
+    + raw(1.14) + raw(0.99) + raw(1e-4) + byte(0))
+
 for directory, seeds in (("corpus", public), ("corpus_gsl", gsl)):
     path = os.path.join(HERE, directory)
     os.makedirs(path, exist_ok=True)
