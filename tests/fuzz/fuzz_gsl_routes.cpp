@@ -73,8 +73,8 @@ struct gsl_failures {
         if (n_routes < routes.size()) routes[n_routes++] = {route, 0, 0};
         return routes[n_routes - 1];  // (the last entry collects any beyond 32)
     }
-    // the open finding of the cycle route (docs/robustness.md): a half-cycle of a periodic run
-    // whose end conditions hold (residual < 1e-10) at a stick zone other than the closed form's
+    // periodic cycle runs with a steady stick zone other than the closed form's that describes
+    // the same state (the traction at the friction limit with no slip increment in between)
     long cycle_zone = 0;
     long cycle_runs = 0;
 };
@@ -86,8 +86,8 @@ void print_failures() {
         std::fprintf(stderr, "fuzz_gsl_routes:   %s: %ld gsl_error of %ld calls\n",
                      failures.routes[i].route, failures.routes[i].errors, failures.routes[i].calls);
     std::fprintf(stderr,
-                 "fuzz_gsl_routes: %ld of %ld periodic cycle runs with a steady zone off the "
-                 "closed form (the open finding of the cycle route)\n",
+                 "fuzz_gsl_routes: %ld of %ld periodic cycle runs with a steady zone other than "
+                 "the closed form's, the same state (the traction at the friction limit)\n",
                  failures.cycle_zone, failures.cycle_runs);
 }
 /// FRETTING_FUZZ_STATS set: the counts at exit and the first 20 gsl_error with their inputs
@@ -441,9 +441,9 @@ void fuzz_stress_route(reader& in) {
         "fretting::gsl::specimen_stress_quadrature_gaps", {"f", "xi", "y", "bulk_stress"});
     FUZZ_CHECK(acc == ok && acc_g == ok);
     if (!ok) return;
-    // Any point (xi, y > 0): the route integrates every piece in the distance from its end
-    // nearer to xi and in units of its distance from the point. Values compared for f <= 1e3
-    // (beyond, the stresses ~ f overflow first in the closed form's intermediate terms).
+    // Any point (xi, y > 0): the route integrates every half-piece in the distance from its cut
+    // point and in units of its distance from the point. Values compared for f <= 1e3, as
+    // before (for a larger f the stresses ~ f, and the floor 1e-8 max(1, scale) loses meaning).
     if (!(f <= 1e3)) return;
     FUZZ_CHECK(finite(r.value.xx) && finite(r.value.yy) && finite(r.value.xy));
     FUZZ_CHECK(finite(rg.value.xx) && finite(rg.value.yy) && finite(rg.value.xy));
@@ -570,21 +570,46 @@ void fuzz_cycle_route(reader& in) {
     FUZZ_CHECK(run->closed_form());
     FUZZ_CHECK(finite(run->lower()) && finite(run->upper()) && run->lower() <= run->upper());
     ++failures.cycle_runs;
-    // Open finding: the steady unloading of a periodic run can meet its end conditions at
-    // another zone (tau0 = 0.999984932999331110892, beta/f = -0.5, S = -0.0364728055283152219346:
-    // lower 0.0530835 against 0.0517475, the reloadings right; 0 of 204 loads of a sweep around
-    // it). Counted and printed (FRETTING_FUZZ_STATS) until the route is fixed; the quantities
-    // built on the run are not compared then.
-    const double zone_err =
-        std::max(std::abs(run->lower() - c.lower()), std::abs(run->upper() - c.upper()));
-    if (!(zone_err <= 1e-8)) {
-        if (++failures.cycle_zone <= 20 && stats_on())
+    // A steady half-cycle's stick zone is not unique where its traction ends at the friction
+    // limit with no slip increment there (stick and slip alike): tau0 = 0.999984932999331110892,
+    // beta/f = -0.5, S = -0.0364728055283152219346 gives the unloading zone [0.0530835, ...]
+    // against the closed form's [0.0517475, ...], and on [0.0517475, 0.0530835] the closed
+    // form's traction at -Q0 (from the route's at +Q0) is -0.99999999999997, the route's -1 with
+    // a slip increment below 1.4e-16: the same state. A zone may differ from the closed form's
+    // only on such intervals (checked at 7 points of each); counted (FRETTING_FUZZ_STATS).
+    const auto same_state_on = [&](double a, double b, bool unloading) {
+        if (!(std::abs(b - a) > 1e-8)) return true;
+        for (int i = 1; i <= 7; ++i) {
+            const double x = a + (b - a) * i / 8.0;
+            const double start = unloading ? run->steady_shear_max(x) : run->steady_shear_min(x);
+            const double end = unloading ? run->steady_shear_min(x) : run->steady_shear_max(x);
+            const double closed_end =
+                start + fr::steady_shear_increment(
+                            c, unloading ? -tau0 : tau0,
+                            unloading ? fr::cycle_branch::unloading : fr::cycle_branch::loading, x);
+            if (!(std::abs(closed_end) >= 1 - 1e-9 && std::abs(end - closed_end) <= 1e-9))
+                return false;
+        }
+        return true;
+    };
+    bool zone_differs = false;
+    for (const bool unloading : {true, false}) {
+        const fg::half_cycle& h = unloading ? run->steady_unloading() : run->steady_loading();
+        const bool lo_same = std::abs(h.lower - c.lower()) <= 1e-8;
+        const bool hi_same = std::abs(h.upper - c.upper()) <= 1e-8;
+        zone_differs = zone_differs || !lo_same || !hi_same;
+        if ((!lo_same || !hi_same) && stats_on() && failures.cycle_zone < 20)
             std::fprintf(stderr,
-                         "cycle route: steady zone [%.17g, %.17g], closed form "
-                         "[%.17g, %.17g]; tau0 %.17g beta/f %.17g S %.17g\n",
-                         run->lower(), run->upper(), c.lower(), c.upper(), tau0, bof, S);
-        return;
+                         "cycle route: steady %s zone [%.17g, %.17g], closed form [%.17g, %.17g]; "
+                         "tau0 %.17g beta/f %.17g S %.17g\n",
+                         unloading ? "unloading" : "loading", h.lower, h.upper, c.lower(),
+                         c.upper(), tau0, bof, S);
+        FUZZ_CHECK(lo_same || same_state_on(std::min(h.lower, c.lower()),
+                                            std::max(h.lower, c.lower()), unloading));
+        FUZZ_CHECK(hi_same || same_state_on(std::min(h.upper, c.upper()),
+                                            std::max(h.upper, c.upper()), unloading));
     }
+    if (zone_differs) ++failures.cycle_zone;
     // the fatigue quantities with the route's residual
     const double f = in.real(0.1, 1.5);
     if (!(f >= 0.1 && f <= 1.5)) return;

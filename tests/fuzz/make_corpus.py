@@ -235,6 +235,12 @@ gsl["regression-stress-route-gaps-on-limit"] = (
     bytes([3]) + byte(2) + raw(-1.3073469480171358) + byte(0) + raw(0.5) + byte(0) + byte(0)
     + raw(1.14) + raw(0.99) + raw(1e-4) + byte(0))
 
+# the cycle route's steady unloading on a stick zone other than the closed form's, the same
+# state (the traction at the friction limit, no slip increment, on [0.0517475, 0.0530835])
+gsl["regression-cycle-route-degenerate-zone"] = (
+    bytes([5]) + raw(0.999984932999331110892) + byte(1) + raw(-0.0364728055283152219346) + byte(1)
+    + raw(-0.5) + raw(0.5) + raw(0.3))
+
 for directory, seeds in (("corpus", public), ("corpus_gsl", gsl)):
     path = os.path.join(HERE, directory)
     os.makedirs(path, exist_ok=True)

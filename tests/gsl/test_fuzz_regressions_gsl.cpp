@@ -199,3 +199,36 @@ TEST_CASE("fuzz regression: the stress quadrature on the validity limit, from th
         CHECK(std::abs(r.value.xy - c.xy) <= 1e-10);
     }
 }
+
+TEST_CASE("fuzz regression: a steady stick zone of the cycle route other than the closed form's",
+          "[fuzz][cycle]") {
+    // The steady unloading ends on [0.0530835, 0.0627083], the closed form's zone is
+    // [0.0517475, 0.0627083]: on the difference the traction at -Q0 is at the friction limit
+    // and does not slip, so both zones describe the same state (not a second solution).
+    const double tau0 = 0.999984932999331110892, bof = -0.5, S = -0.0364728055283152219346;
+    const auto run = fr::gsl::run_cycle(tau0, bof, S);
+    const auto c = fr::solve_steady_cycle(tau0, bof, S);
+    REQUIRE(run.closed_form());
+    const auto& u = run.steady_unloading();
+    CHECK(u.lower - c.lower() > 1e-3);  // the zones differ
+    CHECK(std::abs(u.upper - c.upper()) <= 1e-12);
+    const std::size_t n = run.history().size();
+    for (int i = 0; i <= 8; ++i) {
+        const double x = c.lower() + (u.lower - c.lower()) * i / 8.0;
+        const double start = run.steady_shear_max(x);
+        const double closed_end =
+            start + fr::steady_shear_increment(c, -tau0, fr::cycle_branch::unloading, x);
+        INFO("xi = " << x);
+        CHECK(std::abs(closed_end + 1) <= 1e-12);                        // at the friction limit
+        CHECK(std::abs(run.steady_shear_min(x) - closed_end) <= 1e-12);  // the same traction
+        // and no slip during the steady unloading there
+        CHECK(std::abs(run.slip_after(n - 1, x) - run.slip_after(n - 2, x)) <= 1e-12);
+    }
+    // the same state in the common zone and outside
+    for (const double x : {-0.9, 0.0, 0.055, 0.06, 0.5}) {
+        const double closed_end =
+            run.steady_shear_max(x) +
+            fr::steady_shear_increment(c, -tau0, fr::cycle_branch::unloading, x);
+        CHECK(std::abs(run.steady_shear_min(x) - closed_end) <= 1e-10);
+    }
+}
