@@ -1166,9 +1166,12 @@ void fuzz_inverse(reader& in) {
     T amp_slack = T(8) * eps;
     if (r_ok && eps2 != T(0)) {
         using R = wider_t<T>;
-        const R term = R(2) * R(a) * R(eps2) / (R(P) * R(A));
+        // (the term as the library forms it: one scaled product without intermediate under- or
+        // overflow, finite where the range is accepted)
+        const R term = R(fr::detail::scaled_product({eps2, a, T(2)}, {P, A}));
         const R cancel =
             (fuzz::m_abs(R(beta)) + fuzz::m_abs(term) - fuzz::m_abs(R(beta) + term)) / R(r.f_min);
+        FUZZ_CHECK(cancel >= R(0));
         amp_slack = T(8) * eps + T(2) * eps * static_cast<T>(cancel);
     }
     if (r_ok) {

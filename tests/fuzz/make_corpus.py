@@ -129,6 +129,12 @@ public["regression-inverse-bulk-cancellation-range"] = base64.b64decode(
     "KwEAKADuH23trQEAkC+3l6VodQHVAFh1Rn+QCLlMAWJldGFA/xh6ubm5ubm5uTG5uTC5ubm5ubm5ubm5ubm5ubm5"
     "uZ4=")
 
+# the amplitude slack of the harness where P A underflows even in binary128 (long double): the
+# reference term must be formed as the library forms it (as found)
+public["regression-inverse-bulk-slack-underflow"] = base64.b64decode(
+    "SwB7/eEBACBpcwAAVXnx8qwg7v4EAAAALTDvsMIBeTEwXwAAAAAAbwAAAAAAAABlZAggciVuZyDw99ZwAFCdZZGG"
+    "x8QBAIhAf73vsMIBA6DgTIBqJWIBQADYSHj0UYim")
+
 # contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
 # denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
 public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
