@@ -469,8 +469,12 @@ void fuzz_validity_boundary(reader& in) {
         };
         FUZZ_CHECK(same(cc.first_loading_limit, L));
         FUZZ_CHECK(same(cc.reversal_limit, fr::classify_load(t0, T(0), bulk).validity_limit));
+        // (a limit that rounds to 1 is refused first, as lambda_too_large: the reversal's
+        // tanh(pi |S|/2) may where the first loading's is below 1)
+        const bool limits = L < T(1) && cc.reversal_limit < T(1);
         if (t0 > T(0) && t0 <= T(1))
-            FUZZ_CHECK((cc.status == fr::cycle_status::first_loading_invalid) == (t0 < L));
+            FUZZ_CHECK((cc.status == fr::cycle_status::first_loading_invalid) ==
+                       (limits && t0 < L));
     }
 }
 

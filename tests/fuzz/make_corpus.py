@@ -135,6 +135,12 @@ public["regression-inverse-bulk-slack-underflow"] = base64.b64decode(
     "SwB7/eEBACBpcwAAVXnx8qwg7v4EAAAALTDvsMIBeTEwXwAAAAAAbwAAAAAAAABlZAggciVuZyDw99ZwAFCdZZGG"
     "x8QBAIhAf73vsMIBA6DgTIBqJWIBQADYSHj0UYim")
 
+# classify_cycle (float) where the reversal's tanh(pi |S|/2) rounds to 1 and the first
+# loading's does not: lambda_too_large comes first, the harness expected first_loading_invalid
+# (as found)
+public["regression-boundary-cycle-reversal-limit-float"] = base64.b64decode(
+    "KgEAAAAAQQCJje3///90Z/50GY0AZ0osAAAAjQ==")
+
 # contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
 # denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
 public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
