@@ -200,8 +200,11 @@ fr::load_check<T> check_load_rule(const T& tau, const T& bof, const T& bulk) {
     FUZZ_CHECK(std::abs(e0) == L && (e0 < T(0)) == (lambda < T(0)));
     FUZZ_CHECK(finite(d) && d > T(0));
     {
+        // the documented bound of eps0 (= +-L at full slip: 3 ulp, docs/stick_zone.md); measured
+        // up to 2.43 eps relative in long double at lambda = 0.00998 (h = pi lambda/2 rounded,
+        // then E/(E + 2))
         const R ref = limit_reference(R(lambda));
-        FUZZ_CHECK(m_abs(R(L) - ref) <= R(2) * R(eps_of<T>()) * ref + R(tiny_of<T>()));
+        FUZZ_CHECK(m_abs(R(L) - ref) <= R(3) * R(eps_of<T>()) * ref + R(tiny_of<T>()));
     }
     const T t = std::abs(tau);
     fr::load_status expected = fr::load_status::ok;
@@ -1162,12 +1165,14 @@ void fuzz_inverse(reader& in) {
     if (r_ok != w_ok) FUZZ_CHECK(w_ok && fuzz::last.overflow && fuzz::last.parameter == "A, Q");
     const T eps = eps_of<T>();
     const T inf = std::numeric_limits<T>::infinity();
-    // The amplitude is monotone in f only to its rounding: 8 eps, and where the bulk term
-    // cancels beta the rounding of lambda = beta/f + 2 a eps2/(f P A) (each term rounded, their
-    // sum small): an error of about eps (|beta| + |term| - |beta + term|)/f in lambda, 2 eps per
-    // unit of it allowed (measured in float next to f = |Q|/P: 43 eps at 223, where the slack
-    // is 454 eps).
-    T amp_slack = T(8) * eps;
+    // The amplitude is monotone in f only to its rounding: two amplitudes, each within about
+    // 8 eps (measured against 50 digits: 1.1 eps mid-range, up to 5.8 eps within ulps of the
+    // validity limit, long double, A = 1.3e3632, P = 2.8e-4879), compare to 16 eps; and where
+    // the bulk term cancels beta the rounding of lambda = beta/f + 2 a eps2/(f P A) (each term
+    // rounded, their sum small): an error of about eps (|beta| + |term| - |beta + term|)/f in
+    // lambda, 2 eps per unit of it allowed (measured in float next to f = |Q|/P: 43 eps at 223,
+    // where the slack is 462 eps).
+    T amp_slack = T(16) * eps;
     if (r_ok && eps2 != T(0)) {
         using R = wider_t<T>;
         // (the term as the library forms it: one scaled product without intermediate under- or
@@ -1176,7 +1181,7 @@ void fuzz_inverse(reader& in) {
         const R cancel =
             (fuzz::m_abs(R(beta)) + fuzz::m_abs(term) - fuzz::m_abs(R(beta) + term)) / R(r.f_min);
         FUZZ_CHECK(cancel >= R(0));
-        amp_slack = T(8) * eps + T(2) * eps * static_cast<T>(cancel);
+        amp_slack = T(16) * eps + T(2) * eps * static_cast<T>(cancel);
     }
     if (r_ok) {
         FUZZ_CHECK(r.f_min == w.f_min && r.f_max == w.f_max);
