@@ -54,6 +54,9 @@ struct slip_frame {
     Real th, one_minus_th, one_plus_th;  // tanh(gamma/2)
     Real alpha, eps;                     // alpha, eps_pos
     Real xm, xp, sm, sp;                 // x-, x+, s- = t - th, s+ = t + th
+    // the gaps between the stick zone and the edges of the exact zone, 1 - eps - alpha (towards
+    // the leading edge) and 1 + eps - alpha (towards the trailing one): s-+^2 / (1 -+ eps + alpha)
+    Real gm, gp;
 };
 
 template <class Real>
@@ -88,6 +91,16 @@ slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
     fr.sp = sp_direct == Real(0) ? sp_direct
                                  : difference_near_one(fr.t, fr.one_plus_t, fr.one_minus_t, -fr.th,
                                                        fr.one_minus_th, fr.one_plus_th);
+    // 1 -+ eps = 1 -+ t th from the complements where the product is near 1 (the rounded eps
+    // would leave ~DBL_EPSILON of 1 -+ eps); the gaps cQ - alpha = sQ^2/(cQ + alpha) keep their
+    // relative accuracy when the stick zone is next to an edge (sQ -> 0), where 1 -+ eps - alpha
+    // from the rounded eps and alpha would be their rounding (docs/slip.md, "Conditioning").
+    const Real c_minus =
+        fr.th > Real(0) ? fr.one_minus_t + fr.t * fr.one_minus_th : one - fr.t * fr.th;
+    const Real c_plus =
+        fr.th < Real(0) ? fr.one_minus_t + fr.t * fr.one_plus_th : one + fr.t * fr.th;
+    fr.gm = fr.sm * fr.sm / (c_minus + fr.alpha);
+    fr.gp = fr.sp * fr.sp / (c_plus + fr.alpha);
     return fr;
 }
 
@@ -97,7 +110,8 @@ slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
 ///   xP, xQ  : x at the far / the near contact edge of the zone (right zone: x-, x+),
 ///   cQ      : 1 + eps for the right zone (the near edge is at v = cQ),
 ///   sP, sQ  : s- and s+ for the right zone,
-///   m, n    : 1 - xi and 1 + xi for the right zone (distance to the near / far edge).
+///   m, n    : 1 - xi and 1 + xi for the right zone (distance to the near / far edge),
+///   gQ      : the gap cQ - alpha between the stick zone and the near edge (gp for the right zone).
 template <class Real>
 struct zone_value {
     Real slip_pi;      // pi g/(A f p0 a) >= 0
@@ -108,7 +122,7 @@ struct zone_value {
 template <bool Gradient, class Real>
 zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real& m, const Real& n,
                            const Real& xP, const Real& xQ, const Real& cQ, const Real& sP,
-                           const Real& sQ) {
+                           const Real& sQ, const Real& gQ) {
     using std::atanh;
     using std::log;
     using std::log1p;
@@ -117,8 +131,17 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
     const Real zero(0), one(1), two(2), four(4), half = one / two;
     const Real alpha = fr.alpha;
     if (!(sQ > zero) || !(v > alpha)) return {zero, zero};  // empty zone or its stick end
-    const Real vm = v - alpha;
-    const Real T = sqrt(vm / (v + alpha));  // tanh(theta/2), cosh(theta) = v/alpha
+    // The gradient takes the distance from the stick-zone end as vm = gQ - m, from the exact gap
+    // and the exact distance m to the near edge: v - alpha from the rounded eps and alpha carries
+    // their rounding (~DBL_EPSILON), which next to a tiny gap is the gradient's whole error
+    // (~sqrt(vm): relative DBL_EPSILON/vm; docs/slip.md, "Conditioning"). A point of the rounded
+    // slip zone that lies in the exact stick zone has vm <= 0 and gradient 0. The slip keeps
+    // v - alpha: the batch kernels (detail/batch_kernels.inc) evaluate the same expressions.
+    const Real vm = Gradient ? gQ - m : v - alpha;
+    if (!(vm > zero)) return {zero, zero};
+    const Real vv = Gradient ? alpha + vm : v;  // v, and cQ + alpha = gQ + 2 alpha
+    const Real cQ_plus_alpha = Gradient ? gQ + two * alpha : cQ + alpha;
+    const Real T = sqrt(vm / (vv + alpha));  // tanh(theta/2), cosh(theta) = v/alpha
     if (T <= half) {
         // Half-angle form (docs/slip.md, "Near the stick zone"): x = alpha e^p etc.,
         // tP = tanh(p/2) = (xP - alpha)/(xP + alpha), tQ likewise; the first-order terms of the
@@ -137,7 +160,7 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
         // tQ^2 - T^2 = 2 alpha m / ((cQ + alpha)(v + alpha)). Formed as the difference of the
         // rounded tQ and T it would be pure rounding next to the edge (m ~ DBL_EPSILON), where
         // the terms below depend on it like ln(gap) (the log singularity at the edge).
-        const Real gap = two * alpha * m / ((cQ + alpha) * (v + alpha) * (tQ + T));
+        const Real gap = two * alpha * m / (cQ_plus_alpha * (vv + alpha) * (tQ + T));
         Real g = two * T * vm * k + two * n * atanh_difference(T, tP * T, T * one_minus_tP) -
                  four * fr.one_minus_t * atanh_minus_x(T);
         if (m > zero && gap > zero) {
@@ -154,8 +177,8 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
             (denom > zero && z < half) ? two * atanh(z) : log((tQ + T) / gap) - two * atanh(tP * T);
         return {g, grad};
     }
-    const Real S = sqrt(vm * (v + alpha));
-    const Real w = v + S;
+    const Real S = sqrt(vm * (vv + alpha));
+    const Real w = vv + S;
     const Real wp = alpha * alpha / w;
     const Real A1 = log1p(two * S / (xP + wp));
     const Real arg2 = -two * S / (xQ - wp);
@@ -164,7 +187,7 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
         A2 = log1p(arg2);
     } else {
         // xQ - w = m (1 + (cQ + v)/(sQ + S)): no cancellation near the contact edge.
-        const Real near = m * (one + (cQ + v) / (sQ + S));
+        const Real near = m * (one + (Gradient ? cQ_plus_alpha + vm : cQ + v) / (sQ + S));
         A2 = near > zero ? log(near / (xQ - wp)) : -std::numeric_limits<Real>::infinity();
     }
     const Real L = log1p((vm + S) / alpha);  // acosh(v/alpha)
@@ -207,8 +230,8 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
     // zone form: the latter forms u -+ alpha from the rounded eps, alpha, which next to an edge
     // of a narrow slip zone (|eps0| -> 1) loses ~DBL_EPSILON/(zone width) relatively.
     if (u > fr.alpha) {
-        zone_value<Real> r =
-            zone_slip<Gradient>(fr, u, m_right, n_right, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp);
+        zone_value<Real> r = zone_slip<Gradient>(fr, u, m_right, n_right, fr.xm, fr.xp,
+                                                 one + fr.eps, fr.sm, fr.sp, fr.gp);
         if (m_right == zero && fr.sp > zero) {
             r.slip_pi = edge_entropy_of_difference(fr.sp, fr.one_plus_t, fr.one_minus_t,
                                                    fr.one_minus_th, fr.one_plus_th);
@@ -216,8 +239,8 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
         return r;
     }
     if (u < -fr.alpha) {
-        zone_value<Real> r =
-            zone_slip<Gradient>(fr, -u, n_right, m_right, fr.xp, fr.xm, one - fr.eps, fr.sp, fr.sm);
+        zone_value<Real> r = zone_slip<Gradient>(fr, -u, n_right, m_right, fr.xp, fr.xm,
+                                                 one - fr.eps, fr.sp, fr.sm, fr.gm);
         if (n_right == zero && fr.sm > zero) {
             r.slip_pi = edge_entropy_of_difference(fr.sm, fr.one_plus_t, fr.one_minus_t,
                                                    fr.one_plus_th, fr.one_minus_th);

@@ -148,3 +148,42 @@ TEST_CASE("slip route on a stick zone touching an edge", "[slip_route][regressio
         }
     }
 }
+
+TEST_CASE("slip gradient route next to a tiny near-side gap", "[slip_route][regression]") {
+    // A stick zone whose gap g to the near edge is tiny (|tau| just above the validity limit):
+    // the gradient ~ sqrt(D) at a distance D from the zone's end. Both forms take D from the
+    // exact gap and the exact distance to the edge; from the rounded eps and alpha it carried
+    // their rounding (lambda = 1.356, tau = -0.97215, g = 2.3e-10: route and closed form 1.5e-8
+    // apart 1e-11 from the end, each ~7e-8 from the exact gradient of the load). What is left
+    // (up to 1.2e-10 at g = 1e-13, 1e-15 from the end) is the rounding of the zone's geometry in
+    // each form, within the conditioning of the gradient in tau and lambda there, and the
+    // quadrature's error.
+    const double pi = fretting::numbers::pi<double>();
+    double worst = 0;
+    for (const double lam : {1.356, -0.8, 0.3}) {
+        for (const double gap : {1e-6, 1e-10, 1e-13}) {
+            for (const double sg : {1.0, -1.0}) {
+                const double L = std::tanh(pi * std::fabs(lam) / 2);
+                const double tau = sg * (L + std::sqrt(2 * gap * (1 - L) * (1 + L)));
+                const auto s = fretting::solve_stick_zone(tau, lam);
+                // the end next to an edge
+                const bool upper_near = 1 - s.upper() < 1 + s.lower();
+                const double end = upper_near ? s.upper() : s.lower();
+                const double room = upper_near ? 1 - end : 1 + end;
+                for (double d = 1e-15; d < room; d *= 10) {
+                    const double xi = upper_near ? end + d : end - d;
+                    if (std::fabs(xi) >= 1) continue;
+                    const double c = fretting::slip_gradient(s, xi);
+                    const auto r = fretting::gsl::slip_gradient_route(s, xi);
+                    INFO("lambda = " << lam << ", tau = " << tau << ", xi = " << xi << ": closed "
+                                     << c << ", route " << r.value);
+                    const double e = std::fabs(r.value - c) / (1 + std::fabs(c));
+                    CHECK(e <= 5e-10);
+                    worst = std::max(worst, e);
+                }
+            }
+        }
+    }
+    std::printf("slip gradient next to tiny gaps: route - closed form %.3g (1 + |gradient|)\n",
+                worst);
+}

@@ -164,10 +164,17 @@ inline slip_route_result slip_gradient_route(const stick_zone<double>& s, double
     if (fr.alpha > 0.0 && std::fabs(u) <= fr.alpha) return {0.0, 0.0};
     const double pi = fretting::numbers::pi<double>();
     double stick = 0, err = 0;
+    const double xp = sign * xi;  // 1 - eps + x = 1 + xp, 1 + eps - x = 1 - xp (exact)
     if (fr.alpha > 0.0) {
         // X = u/b, |X| > 1; X - s from the distance of X from the zone's end, (|u| - b)/b, and
-        // the exact 1 -+ s of the kernel point
-        const double dX = (std::fabs(u) - fr.alpha) / fr.alpha;
+        // the exact 1 -+ s of the kernel point. |u| - b = gap - (1 -+ xp) from the exact gap
+        // between the zone and the near edge (as slip_gradient forms it): from the rounded eps
+        // and alpha it would carry their rounding, the whole error next to a tiny gap. A point
+        // of the rounded slip zone inside the exact stick zone has gradient 0.
+        const auto zf = fretting::detail::make_slip_frame(s);
+        const double dU = u > 0 ? zf.gp - (1.0 - xp) : zf.gm - (1.0 + xp);
+        if (!(dU > 0.0)) return {0.0, 0.0};
+        const double dX = dU / fr.alpha;
         double dl = 0, du = 0;
         detail::kernel_widths(fr, u < 0 ? dX : 1.0, u > 0 ? dX : 1.0, dl, du);
         const integration_result r = detail::qags_graded(
@@ -179,7 +186,6 @@ inline slip_route_result slip_gradient_route(const stick_zone<double>& s, double
         stick = 2.0 / (pi * pi) * r.value;
         err = 2.0 / (pi * pi) * r.abserr;
     }
-    const double xp = sign * xi;  // 1 - eps + x = 1 + xp, 1 + eps - x = 1 - xp (exact)
     const double value = fr.lambda + std::log((1.0 + xp) / (1.0 - xp)) / pi - stick;
     return {value, err};
 }
