@@ -389,12 +389,11 @@ void fuzz_slip_routes(reader& in) {
     if (dg_acc && grad_ok) {
         const double closed = fr::slip_gradient(s, xi);
         // the log singularity at the edges: the scale of the gradient there. In the slip zone
-        // next to an edge where the near-side gap g is tiny the gradient depends on the zone's
-        // rounding like eps_d/g (the long double zone of the same load differs from both by
-        // that): lambda = 1.356, tau = -0.97216 (alpha 0.0549, g 2.3e-10), 1e-13 to 5e-11 from
-        // the zone's end: closed form - route 1.1e-7 .. 1.4e-7 (the route's value unchanged with
-        // finer grading and tolerance; 5e-13 from the closed form's other branch beyond 6e-11;
-        // lambda = 1.306, tau = -0.96750, g 2.7e-10: 9e-8): allowed as 16 eps_d/g (1 + |grad|).
+        // next to an edge where the near-side gap g is tiny both forms took the distance from
+        // the zone's end from the rounded eps, alpha (lambda = 1.356, tau = -0.97216, g 2.3e-10:
+        // closed form - route 1.1e-7 .. 1.4e-7, each ~7e-8 from the exact gradient); both take
+        // it from the exact gap now and agree within 1.2e-10 (1 + |grad|) (test_slip_route.cpp).
+        // Allowed as 16 eps_d/g (1 + |grad|), wider than needed.
         const zone_gaps zg = gaps_of(l);
         const double cond = 16 * eps_d / std::fmin(zg.gm, zg.gp);
         CHECK_CLOSE(dg.value, dg.abserr, closed,
