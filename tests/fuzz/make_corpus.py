@@ -242,6 +242,14 @@ for which, name in ((1, "lower"), (0, "upper")):
         bytes([2]) + byte(0) + raw(-1.7744013051756524) + byte(0) + raw(0.99248545234093988)
         + byte(1) + byte(which) + byte(0))
 
+# the slip gradient 1e-11 from the stick-zone end next to a tiny gap (load mode 0, beta/f =
+# 1.356, tau = -0.97215, gap 2.3e-10, xi = 0.99999999977997955, the default tolerance): route and
+# closed form took the distance from the end from the rounded eps, alpha (1.5e-8 apart, each 7e-8
+# from the exact gradient)
+gsl["regression-slip-gradient-tiny-gap"] = (
+    bytes([2]) + byte(0) + raw(1.356) + byte(0) + raw(-0.9721537360188004) + byte(0)
+    + raw(0.99999999977997955) + byte(0))
+
 # eqn (12) by quadrature at full slip next to an edge (alpha = 0, eps = -1: the centred
 # logarithm was 0/0, gsl_error GSL_EBADFUNC), as the argument check's second call
 gsl["regression-force-quadrature-full-slip-edge"] = (
