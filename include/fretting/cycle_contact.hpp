@@ -25,6 +25,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -101,27 +102,33 @@ public:
     }
     /// The specimen's stress (Pa) at (x, y), y >= 0 (m); on the surface x != -+a.
     stress_state<Real> stress(cycle_state state, Real x, Real y) const {
-        const Real xi = field_point("fretting::contact_cycle::stress", x, y);
-        return scaled(fatigue_.stress(state, xi, y / a_));
+        Real yn(0);
+        const Real xi = field_point("fretting::contact_cycle::stress", x, y, yn);
+        return scaled(fatigue_.stress(state, xi, yn));
     }
     /// Mean over the steady cycle (Pa).
     stress_state<Real> stress_mean(Real x, Real y) const {
-        const Real xi = field_point("fretting::contact_cycle::stress_mean", x, y);
-        return scaled(fatigue_.stress_mean(xi, y / a_));
+        Real yn(0);
+        const Real xi = field_point("fretting::contact_cycle::stress_mean", x, y, yn);
+        return scaled(fatigue_.stress_mean(xi, yn));
     }
     /// Range over the steady cycle, sigma(steady_max) - sigma(steady_min) (Pa; closed form).
     stress_state<Real> stress_range(Real x, Real y) const {
-        const Real xi = field_point("fretting::contact_cycle::stress_range", x, y);
-        return scaled(fatigue_.stress_range(xi, y / a_));
+        Real yn(0);
+        const Real xi = field_point("fretting::contact_cycle::stress_range", x, y, yn);
+        return scaled(fatigue_.stress_range(xi, yn));
     }
     /// Surface sigma_xx (Pa) at a state, x != -+a.
     Real surface_stress_xx(cycle_state state, Real x) const {
-        const Real xi = field_point("fretting::contact_cycle::surface_stress_xx", x, Real(0));
+        Real yn(0);
+        const Real xi = field_point("fretting::contact_cycle::surface_stress_xx", x, Real(0), yn);
         return p0_ * fatigue_.surface_stress_xx(state, xi);
     }
     /// Range of the surface sigma_xx over the steady cycle (Pa), x != -+a.
     Real surface_stress_xx_range(Real x) const {
-        const Real xi = field_point("fretting::contact_cycle::surface_stress_xx_range", x, Real(0));
+        Real yn(0);
+        const Real xi =
+            field_point("fretting::contact_cycle::surface_stress_xx_range", x, Real(0), yn);
         return p0_ * fatigue_.surface_stress_xx_range(xi);
     }
     /// sigma_xx next to an edge at a state: sigma_xx = log_coefficient ln(a/d) + inside/outside
@@ -199,8 +206,9 @@ public:
     /// SWT on the critical plane at (x, y) (Pa = J/m^3), Hooke's law of the specimen in the
     /// contact's plane state. Needs a contact built from materials.
     critical_plane<Real> swt(Real x, Real y) const {
-        const Real xi = field_point("fretting::contact_cycle::swt", x, y);
-        return plane_si(fatigue_.swt(elastic("fretting::contact_cycle::swt"), xi, y / a_),
+        Real yn(0);
+        const Real xi = field_point("fretting::contact_cycle::swt", x, y, yn);
+        return plane_si(fatigue_.swt(elastic("fretting::contact_cycle::swt"), xi, yn),
                         p0_ * strain_unit_);
     }
     /// The largest SWT on the surface |x| <= 2a, at least edge_distance (m) from the edges.
@@ -213,15 +221,24 @@ public:
     /// Fatemi-Socie on the critical plane at (x, y) (dimensionless), k and sigma_y (Pa) given.
     critical_plane<Real> fatemi_socie(const fatemi_socie_constants<Real>& constants, Real x,
                                       Real y) const {
-        const Real xi = field_point("fretting::contact_cycle::fatemi_socie", x, y);
+        constexpr const char* fn = "fretting::contact_cycle::fatemi_socie";
+        Real yn(0);
+        const Real xi = field_point(fn, x, y, yn);
         detail::require(
-            detail::is_finite(constants.yield_stress) && constants.yield_stress > Real(0),
-            "fretting::contact_cycle::fatemi_socie", "yield_stress", constants.yield_stress,
-            "0 < yield_stress < infinity (Pa)");
+            detail::is_finite(constants.yield_stress) && constants.yield_stress > Real(0), fn,
+            "yield_stress", constants.yield_stress, "0 < yield_stress < infinity (Pa)");
         const fatemi_socie_constants<Real> n{constants.k, constants.yield_stress / p0_};
-        return plane_si(
-            fatigue_.fatemi_socie(elastic("fretting::contact_cycle::fatemi_socie"), n, xi, y / a_),
-            strain_unit_);
+        if (!(detail::is_finite(n.yield_stress) && n.yield_stress > Real(0)))
+            throw input_error(fn, "yield_stress", detail::format_value(constants.yield_stress),
+                              "0 < yield_stress/p0 < infinity in this precision, p0 = " +
+                                  detail::format_value(p0_) + " Pa",
+                              "the yield stress in units of the pressure p0");
+        const elastic_specimen<Real>& m = elastic(fn);
+        try {
+            return plane_si(fatigue_.fatemi_socie(m, n, xi, yn), strain_unit_);
+        } catch (const input_error& e) {  // k (its range, the overflow): under this name
+            throw input_error(fn, e.parameter(), e.value(), e.allowed(), e.meaning());
+        }
     }
 
 private:
@@ -254,7 +271,11 @@ private:
                         "-a <= x <= a (m, pad-centred)", "the point must lie in the contact");
         return x / a_;
     }
-    Real field_point(const char* fn, const Real& x, const Real& y) const {
+    // x (any finite) and y >= 0 (m) of a point of the specimen as xi = x/a and yn = y/a: where
+    // they overflow (a finite point far from a small contact) the far field, the value at the
+    // largest finite coordinate, as the facade contact takes it; the surface points at the
+    // edges are refused (singular), also those that round onto an edge in units of a
+    Real field_point(const char* fn, const Real& x, const Real& y, Real& yn) const {
         using std::abs;
         detail::require_finite(fn, "x", x);
         detail::require(detail::is_finite(y) && y >= Real(0), fn, "y", y, "0 <= y < infinity (m)",
@@ -262,14 +283,37 @@ private:
         detail::require(y > Real(0) || abs(x) != a_, fn, "x", x,
                         "x != -a and x != a on the surface y = 0 (m)",
                         "the stresses are singular at the contact edges");
-        return x / a_;
+        const Real xi = far_field(x / a_);
+        yn = far_field(y / a_);
+        if (!(yn > Real(0)) && abs(xi) == Real(1))
+            throw input_error(
+                fn, "x, y", detail::format_value(x) + ", " + detail::format_value(y),
+                "(x/a, y/a) != (-+1, 0) in this precision, a = " + detail::format_value(a_) + " m",
+                "the point rounds onto a contact edge in units of a, where the "
+                "surface stresses are singular");
+        return xi;
     }
+    static Real far_field(const Real& v) {
+        const Real big = (std::numeric_limits<Real>::max)();
+        if (detail::is_finite(v)) return v;
+        return v > Real(0) ? big : -big;
+    }
+    // the edge distance (m) in units of a: epsilon <= d/a <= 1/4 (cycle_fatigue's range, here
+    // refused under the facade's name)
     Real distance(const char* fn, const Real& d) const {
         detail::require(detail::is_finite(d) && d > Real(0) && d <= a_ / Real(4), fn,
                         "edge_distance", d, "0 < edge_distance <= a/4 (m)",
                         "the distance from the contact edges at which the log-singular surface "
                         "quantities are evaluated");
-        return d / a_;
+        const Real dn = d / a_;
+        if (!(dn >= std::numeric_limits<Real>::epsilon()))
+            throw input_error(
+                fn, "edge_distance", detail::format_value(d),
+                "a epsilon = " + detail::format_value(a_ * std::numeric_limits<Real>::epsilon()) +
+                    " <= edge_distance <= a/4 (m)",
+                "below a epsilon the scan's ends a (1 -+ d/a) round towards the "
+                "edges");
+        return dn;
     }
     const elastic_specimen<Real>& elastic(const char* fn) const {
         if (!specimen_) {

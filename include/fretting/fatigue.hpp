@@ -287,16 +287,32 @@ namespace detail {
 /// of a solved stick zone: log_coefficient ln(1/d) + regular (the same regular part on both sides
 /// of the edge). Exact: the uniform part's (2/pi) ln|(x+1)/(x-1)| contributes +-(2/pi) ln 2, the
 /// stick-zone reduction its value at the edge (finite, the reduction vanishes near the edges).
+///
+/// The reduction at an edge in closed form (docs/fatigue.md, "The edge singularity"): at the
+/// trailing edge of the positive problem 1/zeta = alpha/x+ = r2, at the leading one -r1, so
+///   trailing: regular = (2/pi) [ln 2 - 2 ln(1 + r1 r2) + 2 ln(1 - r2^2)],
+///   leading:  regular = -(2/pi) [ln 2 - 2 ln(1 + r1 r2) + 2 ln(1 - r1^2)],
+/// with 1 - r^2 = (1 - r)(1 + r) and 1 - r formed without cancellation (stress_zone_of): near
+/// complete stick r -> 1 and alpha rounds to 1 for |tau| below sqrt(eps), where the reduction
+/// evaluated at the rounded zone was infinite. On the validity limit in the working precision
+/// (the zone touches the near edge, where the shear no longer jumps) the near regular part is
+/// -+infinity.
 template <class Real>
 void zone_edge_xx(const stick_zone<Real>& s, contact_edge edge, Real& coefficient, Real& regular) {
     using std::log;
+    using std::log1p;
     const stress_zone<Real> z = stress_zone_of(s);
     const Real xp = z.sign * edge_position<Real>(edge);  // the edge in the positive problem
     const Real two_over_pi = Real(2) / numbers::pi<Real>();
     const Real side = xp > Real(0) ? Real(1) : Real(-1);
     coefficient = side * two_over_pi;
     regular = side * two_over_pi * log(Real(2));
-    if (z.alpha > Real(0)) regular -= stick_reduction_stress(z, xp, Real(0)).xx;
+    if (!(z.alpha > Real(0))) return;  // full slip: the uniform shear alone
+    const Real one(1);
+    // 1 - r^2 of this edge's r: r2 at the trailing edge, r1 at the leading one
+    const Real one_minus_rr =
+        xp > Real(0) ? z.one_minus_r2 * (one + z.r2) : z.one_minus_r1 * (one + z.r1);
+    regular += side * two_over_pi * Real(2) * (log(one_minus_rr) - log1p(z.r1 * z.r2));
 }
 
 /// sigma/(f p0) of the specimen under -q of the stick zone s at the surface point xi at the
@@ -316,6 +332,9 @@ stress_state<Real> shear_stress_at_zone_end(const stick_zone<Real>& s, const Rea
     if (z.alpha > Real(0)) {
         stress_zone<Real> end = z;
         end.eps_pos = Real(0);  // centred: the end is at xs = +-alpha exactly
+        // the distances from the ends formed from these gaps are 0 exactly there
+        end.gap_lower = Real(1) - z.alpha;
+        end.gap_upper = Real(1) - z.alpha;
         const Real xs = xp + z.eps_pos > Real(0) ? z.alpha : -z.alpha;
         const stress_state<Real> r = stick_reduction_stress(end, xs, Real(0));
         st.xx += r.xx;
@@ -372,8 +391,14 @@ std::size_t surface_grid(std::array<Real, surface_samples>& x, const Real& lo, c
     using std::log;
     std::size_t n = 0;
     const std::size_t nu = 96, ng = 40;
-    for (std::size_t i = 0; i <= nu - 1; ++i)
-        x[n++] = lo + (hi - lo) * Real(static_cast<long>(i)) / Real(static_cast<long>(nu - 1));
+    // (the last one hi itself: the rounded lo + (hi - lo) i/(nu - 1) can pass hi, onto an edge
+    // when d is a few ulps of 1)
+    for (std::size_t i = 0; i + 1 < nu; ++i) {
+        const Real v =
+            lo + (hi - lo) * (Real(static_cast<long>(i)) / Real(static_cast<long>(nu - 1)));
+        x[n++] = v < hi ? v : hi;
+    }
+    x[n++] = hi;
     const Real span = hi - lo + d;  // distance from the edge to the far end
     const Real lr = log(span / d);
     for (int side = 0; side < 2; ++side) {
@@ -598,7 +623,10 @@ critical_plane<Real> plane_value(plane_parameter kind, const cycle_path<Real>& p
         return {(shi > Real(0) ? shi : Real(0)) * amp, theta, shi, amp};
     }
     const Real amp = ehi - elo;  // (Delta gamma)/2 = Delta eps_nt
-    return {amp * (Real(1) + k.k * shi / k.yield_stress), theta, shi, amp};
+    // k sigma_n,max / sigma_y in the order that does not overflow where the quotient is finite
+    const Real ratio = k.k * (shi / k.yield_stress);
+    const Real term = is_finite(ratio) ? ratio : (k.k / k.yield_stress) * shi;
+    return {amp * (Real(1) + term), theta, shi, amp};
 }
 
 /// Maximum over theta in [0, pi) of on(theta, refine): 180 samples of the sampled-path value,
@@ -628,12 +656,18 @@ critical_plane<Real> plane_maximum(F&& on) {
     return on(t, true);
 }
 
+/// The edge distance d of the surface scans: eps <= d <= 1/4 (eps the machine epsilon of the
+/// type). Below eps the scan's ends 1 -+ d would round towards the edges themselves (float
+/// d = 6.9e-38: -1 + d = -1, the singular point), and no end would lie at the distance asked.
 template <class Real>
 void check_edge_distance(const char* fn, const Real& d) {
-    require(is_finite(d) && d > Real(0) && d <= Real(1) / Real(4), fn, "edge_distance", d,
-            "0 < edge_distance <= 0.25",
-            "the distance from the contact edges (units of a) at which the log-singular surface "
-            "quantities are evaluated");
+    const Real e = std::numeric_limits<Real>::epsilon();
+    if (is_finite(d) && d >= e && d <= Real(1) / Real(4)) return;
+    throw input_error(fn, "edge_distance", format_value(d),
+                      "epsilon = " + format_value(e) + " <= edge_distance <= 0.25",
+                      "the distance from the contact edges (units of a) at which the log-singular "
+                      "surface quantities are evaluated; below the machine epsilon 1 -+ "
+                      "edge_distance rounds towards the edges");
 }
 
 }  // namespace detail
@@ -878,7 +912,9 @@ public:
         // extremes over the steady cycle: sample the fine rule's increment, refine, then every
         // rule at the same half-increments
         const Real t0 = cycle_.tau0();
-        std::array<std::array<Real, 3>, 2> lo{}, hi{};  // [mode][level]
+        // [mode][level]: the lowest and highest K over the cycle, and their parts: the value at
+        // steady_min (base) and the offsets 2 max(M, e - m) >= 0, 2 min(m, e - M) <= 0
+        std::array<std::array<Real, 3>, 2> lo{}, hi{}, base{}, up{}, down{};
         std::array<detail::path_extremes<Real>, 2> ext{};
         std::size_t last = 0;  // the sample index of tau0
         {
@@ -917,24 +953,45 @@ public:
                 r.M = value_at(r.kM, r.tM);
                 r.m = value_at(r.km, r.tm);
                 detail::over_cycle(k[level][4 + mode], r, lo[mode][level], hi[mode][level]);
+                base[mode][level] = k[level][4 + mode];
+                up[mode][level] = Real(2) * (std::max)(r.M, r.e - r.m);
+                down[mode][level] = Real(2) * (std::min)(r.m, r.e - r.M);
             }
         }
+        // The extremes as the extrapolated base plus the extrapolated offset (>= 0 upwards, <= 0
+        // downwards): where the cycle's range lies below the rounding of K (near complete
+        // stick), extrapolating the rounded sums could put the lowest above the highest. The
+        // error estimates are those of the sums.
+        auto extreme = [&](std::size_t mode, bool high, Real& value, Real& error) {
+            Real b(0), b_err(0), o(0), o_err(0);
+            rich(base[mode], b, b_err);
+            rich(high ? up[mode] : down[mode], o, o_err);
+            rich(high ? hi[mode] : lo[mode], value, error);
+            value = b + (high ? (std::max)(o, Real(0)) : (std::min)(o, Real(0)));
+        };
         Real kI_hi(0), kI_hi_err(0), kI_lo(0), kI_lo_err(0), kII_hi(0), kII_hi_err(0), kII_lo(0),
             kII_lo_err(0);
-        rich(hi[0], kI_hi, kI_hi_err);
-        rich(lo[0], kI_lo, kI_lo_err);
-        rich(hi[1], kII_hi, kII_hi_err);
-        rich(lo[1], kII_lo, kII_lo_err);
+        extreme(0, true, kI_hi, kI_hi_err);
+        extreme(0, false, kI_lo, kI_lo_err);
+        extreme(1, true, kII_hi, kII_hi_err);
+        extreme(1, false, kII_lo, kII_lo_err);
         out.cycle_max = {kI_hi, kII_hi, kI_hi_err, kII_hi_err};
         out.cycle_min = {kI_lo, kII_lo, kI_lo_err, kII_lo_err};
-        auto open = [](const Real& v) { return v > Real(0) ? v : Real(0); };
+        // the ranges per rule from the offsets where the base cancels (no rounding of K)
         std::array<Real, 3> dI{}, dII{};
         for (std::size_t level = 0; level < 3; ++level) {
-            dI[level] = open(hi[0][level]) - open(lo[0][level]);
-            dII[level] = hi[1][level] - lo[1][level];
+            const Real h = hi[0][level], l = lo[0][level];
+            dI[level] = h > Real(0) ? (l > Real(0) ? up[0][level] - down[0][level] : h) : Real(0);
+            dII[level] = up[1][level] - down[1][level];
         }
         rich(dI, out.delta_K_I, out.delta_K_I_error);
         rich(dII, out.delta_K_II, out.delta_K_II_error);
+        // a range is >= 0 at every rule; its extrapolation only where the rules' ranges are
+        // rounding noise (near complete stick the increment's stresses at depth are the
+        // difference of the uniform shear's and the stick-zone reduction's, both O(f p0): the
+        // range there is accurate absolutely, to its error estimate)
+        out.delta_K_I = (std::max)(out.delta_K_I, Real(0));
+        out.delta_K_II = (std::max)(out.delta_K_II, Real(0));
         out.open_delta_K_I = out.steady_max.K_I - out.steady_min.K_I;
         auto monotone = [&](const detail::path_extremes<Real>& r) {
             return (r.kM == last && r.km == 0) || (r.km == last && r.kM == 0) ||
@@ -1009,7 +1066,17 @@ public:
             "yield_stress", constants.yield_stress, "0 < yield_stress < infinity",
             "the yield stress sigma_y, in units of p0");
         detail::check_point(fn, xi, y);
-        return critical(detail::plane_parameter::fatemi_socie, specimen, constants, xi, y);
+        const critical_plane<Real> p =
+            critical(detail::plane_parameter::fatemi_socie, specimen, constants, xi, y);
+        // amp (1 + k sigma_n,max/sigma_y): k/sigma_y up to max/min, an overflow of the product
+        // is not an infinite parameter
+        if (!detail::is_finite(p.value))
+            throw input_error(fn, "k", detail::format_value(constants.k),
+                              "k with |Delta gamma/2 (1 + k sigma_n,max/sigma_y)| < infinity in "
+                              "this precision (sigma_y = " +
+                                  detail::format_value(constants.yield_stress) + " p0)",
+                              "the Fatemi-Socie parameter overflows");
+        return p;
     }
 
 private:
@@ -1067,9 +1134,20 @@ private:
     Real increment_shear(const Real& tt, const Real& xi) const {
         if (!(tt > Real(0))) return Real(0);
         const Real t0 = cycle_.tau0();
-        return tt < t0
-                   ? fretting::shear(detail::cycle_increment_zone(tt, t0, cycle_.bulk_term()), xi)
-                   : fretting::shear(cycle_.increment(), xi);
+        return tt < t0 ? zone_shear(detail::cycle_increment_zone(tt, t0, cycle_.bulk_term()), xi)
+                       : zone_shear(cycle_.increment(), xi);
+    }
+    // q/(f p0) of the zone z at xi (fretting::shear), the stick zone's extent and the distances
+    // to its ends without the rounding of its alpha and eps (zone_end_distances): near complete
+    // stick the rounded ends put a point next to an edge in the slip zone of one increment zone
+    // and in the stick zone of a later (smaller) one, a shear history that was not monotone
+    static Real zone_shear(const stick_zone<Real>& z, const Real& xi) {
+        const detail::stress_zone<Real> sz = detail::stress_zone_of(z);
+        if (!(sz.alpha > Real(0))) return sz.sign;
+        Real d_minus(0), d_plus(0);
+        detail::zone_end_distances(sz, sz.sign * xi, d_minus, d_plus);
+        if (!(d_minus >= Real(0)) || !(d_plus <= Real(0))) return sz.sign;  // eqn (4)
+        return sz.sign * detail::stick_shear(z, d_minus, -d_plus);
     }
 
     // the half-increment at which the point xi starts to slip in a steady half-cycle (the end
@@ -1078,7 +1156,7 @@ private:
     // the interior are not on the contact
     Real slip_onset(const Real& xi) const {
         using std::abs;
-        if (!(abs(xi) < Real(1)) || (xi >= cycle_.lower() && xi <= cycle_.upper())) return -Real(1);
+        if (!(abs(xi) < Real(1)) || inside_zone(cycle_.increment(), xi, true)) return -Real(1);
         const Real t0 = cycle_.tau0();
         Real lo(0), hi = t0;
         for (int it = 0; it < 400 && hi - lo > Real(4) * std::numeric_limits<Real>::epsilon() * hi;
@@ -1086,12 +1164,27 @@ private:
             const Real mid = (lo + hi) / Real(2);
             if (!(mid > lo && mid < hi)) break;
             const stick_zone<Real> z = detail::cycle_increment_zone(mid, t0, cycle_.bulk_term());
-            if (xi > z.lower() && xi < z.upper())
+            // inside the zone by the distances from its ends formed from its gaps: near complete
+            // stick the rounded ends lie up to an ulp off, which puts a point next to an edge
+            // in the wrong zone (and its onset at the wrong instant)
+            if (inside_zone(z, xi))
                 lo = mid;
             else
                 hi = mid;
         }
         return hi;
+    }
+
+    // xi inside the stick zone z, strictly or with its ends (the distances from the ends
+    // without the rounding of its alpha and eps: specimen_stress.hpp, zone_end_distances; a
+    // full-slip zone is the point lower() = upper())
+    static bool inside_zone(const stick_zone<Real>& z, const Real& xi, bool closed = false) {
+        const detail::stress_zone<Real> sz = detail::stress_zone_of(z);
+        if (!(sz.alpha > Real(0))) return closed && xi == z.lower();
+        Real d_minus(0), d_plus(0);
+        detail::zone_end_distances(sz, sz.sign * xi, d_minus, d_plus);
+        return closed ? d_minus >= Real(0) && d_plus <= Real(0)
+                      : d_minus > Real(0) && d_plus < Real(0);
     }
 
     // the sampled stress path at a point (base: steady_min)
@@ -1141,7 +1234,7 @@ private:
         // unloading
         const Real t0 = cycle_.tau0();
         detail::cycle_path<Real> pq{
-            t0, {-fretting::shear(cycle_.increment(), xi) + residual_.shear(xi), Real(0), Real(0)},
+            t0, {-zone_shear(cycle_.increment(), xi) + residual_.shear(xi), Real(0), Real(0)},
             0,  {},
             {}, detail::path_size};
         pq.n = detail::path_points(t0, slip_onset(xi), pq.tt, pq.onset);

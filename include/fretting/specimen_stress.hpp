@@ -78,17 +78,45 @@ namespace detail {
 /// What the stress closed forms need of a solved stick zone (the positive problem |Q|).
 template <class Real>
 struct stress_zone {
-    Real tau;      ///< Q/(fP), signed
-    Real sign;     ///< +1 for tau >= 0, -1 for tau < 0
-    Real alpha;    ///< b/a
-    Real eps_pos;  ///< eccentricity of the positive problem
-    Real r1, r2;   ///< alpha/x-, alpha/x+
+    Real tau;                         ///< Q/(fP), signed
+    Real sign;                        ///< +1 for tau >= 0, -1 for tau < 0
+    Real alpha;                       ///< b/a
+    Real eps_pos;                     ///< eccentricity of the positive problem
+    Real r1, r2;                      ///< alpha/x-, alpha/x+
+    Real one_minus_r1, one_minus_r2;  ///< 1 - r1, 1 - r2 without cancellation
+    Real gap_lower, gap_upper;  ///< 1 - eps_pos - alpha, 1 + eps_pos - alpha without cancellation
 };
-/// The one place where this header reads the stick zone.
+/// The one place where this header reads the stick zone. Near complete stick (r1, r2 -> 1,
+/// alpha -> 1) and on the validity limit the rounded r and alpha lose the distances that matter
+/// next to the edges; they are formed from t = |tau| and E = expm1(|gamma|) (stick_zone.hpp):
+/// with r1^2, r2^2 = ((1 - t)/(1 + t)) exp(+-gamma), (1 + t)(1 - r^2) is
+///   2t + (1 - t) E/(E + 1)   for the r of the far edge (the zone shifted away from it),
+///   (E + 2)(t - L)           for the near one, L = E/(E + 2) (t - L exact near the limit),
+/// and the gaps follow from x-+ = (1 + t)(1 -+ eps0) and the Joukowski relation
+/// x + alpha^2/x = 2 (1 -+ eps_pos): 1 -+ eps_pos - alpha = x (1 - r)^2 / 2.
 template <class Real>
 stress_zone<Real> stress_zone_of(const stick_zone<Real>& s) {
     using access = detail::stick_zone_access;
-    return {s.tau(), access::sign(s), s.alpha(), access::eps_pos(s), access::r1(s), access::r2(s)};
+    using std::abs;
+    const Real one(1), two(2);
+    stress_zone<Real> z{s.tau(),       access::sign(s),
+                        s.alpha(),     access::eps_pos(s),
+                        access::r1(s), access::r2(s),
+                        one,           one,
+                        one,           one};
+    if (!(z.alpha > Real(0))) return z;  // full slip: no reduction
+    const Real t = abs(z.tau);
+    const gamma_exponential<Real> g = exponential_of(s.lambda());
+    const bool positive = !(s.lambda() < Real(0));  // the zone shifted towards xi = -1
+    const Real near = g.E_plus_2 * (t - g.L), far = two * t + (one - t) * (g.E / (g.E + one));
+    const Real c1 = (positive ? near : far) / (one + t), c2 = (positive ? far : near) / (one + t);
+    z.one_minus_r1 = c1 / (one + z.r1);
+    z.one_minus_r2 = c2 / (one + z.r2);
+    const Real x_minus = (one + t) * access::one_minus_eps0(s);
+    const Real x_plus = (one + t) * access::one_plus_eps0(s);
+    z.gap_lower = x_minus * z.one_minus_r1 * z.one_minus_r1 / two;
+    z.gap_upper = x_plus * z.one_minus_r2 * z.one_minus_r2 / two;
+    return z;
 }
 
 /// Assembles pi sigma from G, y G2 (the traction along +x on the specimen) and P, y P2 (pressure);
@@ -146,6 +174,20 @@ void check_point(const char* fn, const Real& xi, const Real& y) {
                     "the stresses are singular at the contact edges");
 }
 
+/// xs + alpha and xs - alpha (xs = xp + eps_pos): the signed distances of the point xp of the
+/// positive problem from the lower and upper ends of the stick zone. Next to a contact edge they
+/// are formed from the exact xp +- 1 (Sterbenz) and the zone's gaps (stress_zone_of), where the
+/// rounded alpha and eps_pos would leave them an absolute error of eps (their whole size near
+/// complete stick); elsewhere directly.
+template <class Real>
+void zone_end_distances(const stress_zone<Real>& z, const Real& xp, Real& d_minus, Real& d_plus) {
+    using std::abs;
+    const Real one(1), half = Real(1) / Real(2);
+    const Real xs = xp + z.eps_pos;
+    d_minus = abs(xp + one) <= half ? (xp + one) - z.gap_lower : xs + z.alpha;
+    d_plus = abs(xp - one) <= half ? (xp - one) + z.gap_upper : xs - z.alpha;
+}
+
 /// sigma/(f p0) from a traction -q' on the specimen alone (the stick-zone reduction of the
 /// positive problem, as a traction along +x; point (xp, y)).
 /// Formed in the scaled variable w' = alpha W = (xp + eps) + i y so that no quotient by a small
@@ -157,21 +199,38 @@ template <class Real>
 stress_state<Real> stick_reduction_stress(const stress_zone<Real>& z, const Real& xp,
                                           const Real& y) {
     using std::abs;
-    const cplx<Real> one{Real(1), Real(0)};
     const Real xs = xp + z.eps_pos;
     const Real big = (std::numeric_limits<Real>::max)() / Real(16);
     const Real sc = (abs(xs) > big || y > big) ? Real(1) / Real(4) : Real(1);
-    const cplx<Real> ws{sc * xs, sc * y}, as{sc * z.alpha, Real(0)};
-    const cplx<Real> R = csqrt(ws - as) * csqrt(ws + as);  // sc alpha sqrt(W - 1) sqrt(W + 1)
-    const cplx<Real> Z = ws + R;                           // sc alpha zeta
+    Real d_minus(0), d_plus(0);
+    zone_end_distances(z, xp, d_minus, d_plus);
+    const cplx<Real> ws{sc * xs, sc * y};
+    const cplx<Real> sm = csqrt(cplx<Real>{sc * d_minus, sc * y});
+    const cplx<Real> sp = csqrt(cplx<Real>{sc * d_plus, sc * y});
+    const cplx<Real> R = sp * sm;                                      // sc alpha sqrt(W^2 - 1)
+    const cplx<Real> Z = ws + R;                                       // sc alpha zeta
     const cplx<Real> iz = rdiv(z.alpha, Z) * cplx<Real>{sc, Real(0)};  // 1/zeta
     const cplx<Real> u1 = cplx<Real>{z.r1, Real(0)} * iz, u2 = cplx<Real>{z.r2, Real(0)} * iz;
-    const cplx<Real> two{Real(2), Real(0)};
+    // 1 + u1 and 1 - u2 without cancellation where r -> 1 and zeta -> -+1 (next to the zone's
+    // ends near complete stick or on the validity limit): with 2 Z = (sm + sp)^2,
+    // 1 + 1/zeta = 2 sm/(sm + sp) and 1 - 1/zeta = 2 sp/(sm + sp) (no cancellation in the sum:
+    // both roots lie in the closed first quadrant); for |u| < 1/2 directly (and the logs by
+    // log1p: the far field, where they are small)
+    const cplx<Real> two{Real(2), Real(0)}, one{Real(1), Real(0)};
+    const Real half_u = Real(1) / Real(2);
+    const bool small1 = cabs(u1) < half_u, small2 = cabs(u2) < half_u;
+    const cplx<Real> ssum = sm + sp;
+    const cplx<Real> p1 = small1 ? one + u1
+                                 : cplx<Real>{z.one_minus_r1, Real(0)} +
+                                       cplx<Real>{z.r1, Real(0)} * (two * (sm / ssum));
+    const cplx<Real> m2 = small2 ? one - u2
+                                 : cplx<Real>{z.one_minus_r2, Real(0)} +
+                                       cplx<Real>{z.r2, Real(0)} * (two * (sp / ssum));
     // C(w) = int q'(s)/(w - s) ds / (f p0); y C2 = -y C'(w)
-    const cplx<Real> C = two * (clog1p(u1) - clog1p(cplx<Real>{-u2.re, -u2.im}));
+    const cplx<Real> C = two * ((small1 ? clog1p(u1) : clog(p1)) -
+                                (small2 ? clog1p(cplx<Real>{-u2.re, -u2.im}) : clog(m2)));
     cplx<Real> yC2{Real(0), Real(0)};
-    if (y > Real(0))
-        yC2 = rdiv(y, R) * cplx<Real>{Real(2) * sc, Real(0)} * (u1 / (one + u1) + u2 / (one - u2));
+    if (y > Real(0)) yC2 = rdiv(y, R) * cplx<Real>{Real(2) * sc, Real(0)} * (u1 / p1 + u2 / m2);
     const cplx<Real> zero{Real(0), Real(0)};
     const stress_state<Real> st = flamant_combine(C, yC2, zero, zero);
     return {-st.xx, -st.yy, -st.xy};  // the traction (on the specimen) is -q'
@@ -214,6 +273,9 @@ namespace detail {
 /// sigma/(f p0) of the specimen under -q (positive problem mirrored for Q < 0).
 template <class Real>
 stress_state<Real> shear_stress(const stress_zone<Real>& z, const Real& xi, const Real& y) {
+    // no load (tau = 0, complete stick without a tangential force): q = 0, no stress (the
+    // uniform part and the reduction would cancel to rounding noise)
+    if (z.tau == Real(0)) return {Real(0), Real(0), Real(0)};
     const Real xp = z.sign * xi;  // positive problem
     const cplx<Real> w{xp, y}, zero{Real(0), Real(0)};
     cplx<Real> L{}, yL2{};

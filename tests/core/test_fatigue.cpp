@@ -580,7 +580,7 @@ TEST_CASE("fatigue: refusals name the function, the parameter and the range", "[
     CHECK_THROWS_WITH(fat.stress_on_branch(cycle_branch::loading, 0.7, 0.0, 0.1),
                       Contains("stress_on_branch") && Contains("tau"));
     CHECK_THROWS_WITH(fat.largest_tensile_stress(cycle_state::steady_max, 0.0),
-                      Contains("edge_distance") && Contains("0 < edge_distance <= 0.25"));
+                      Contains("edge_distance") && Contains("<= edge_distance <= 0.25"));
     CHECK_THROWS_WITH(fat.ruiz_max(0.3), Contains("edge_distance"));
     CHECK_THROWS_WITH(fat.swt({0.7}, 0.5, 0.1), Contains("specimen.nu") && Contains("0.7"));
     CHECK_THROWS_WITH(fat.fatemi_socie({0.3}, {0.5, 0.0}, 0.5, 0.1), Contains("yield_stress"));

@@ -1475,10 +1475,9 @@ void fuzz_fatigue(reader& in) {
     FUZZ_CHECK(accepted([&] { oc.emplace(fr::solve_steady_cycle(tau0, bof, S)); },
                         "fretting::solve_steady_cycle") == cc.ok());
     if (!cc.ok()) return;
-    // Open finding (docs/robustness.md): near complete stick (tau0 < 1e-6) the members of
-    // cycle_fatigue lose their invariants (alpha rounds to 1: the edge asymptotes, the crack's
-    // cycle extremes); fuzzed for tau0 >= 1e-6 only, where their checks hold.
-    if (tau0 < T(1e-6)) return;
+    // (near complete stick, tau0 down to the subnormals, every member is checked for values
+    // too: alpha rounds to 1 there and the zones' ends lie closer to the edges than the
+    // rounding of 1)
     const bool f_ok = finite(f) && f > T(0);
     const bool residual_ok = bof == T(0) || tau0 == T(1);
     std::optional<fr::cycle_fatigue<T>> of;
@@ -1499,8 +1498,16 @@ void fuzz_fatigue(reader& in) {
     const fr::cycle_half<T> h = F.first_unloading();
     FUZZ_CHECK(finite(h.lower) && finite(h.upper) && h.lower >= T(-1) && h.upper <= T(1));
     FUZZ_CHECK(finite(h.energy) && h.energy >= T(0));
+    // points a few ulps from an edge in one input of four (where the rounded stick-zone ends
+    // matter), otherwise read from the input
+    const auto point_near_edges = [&](const T& lo, const T& hi) {
+        if (in.choice(4) != 0) return in.real<T>(lo, hi);
+        const T v = step(in.flag() ? T(1) : T(-1), in.choice(9) - 4);
+        current.add(v);
+        return v;
+    };
     // tractions and slip at a point of the contact
-    const T xi = in.real<T>(T(-1), T(1));
+    const T xi = point_near_edges(T(-1), T(1));
     const bool x_ok = finite(xi) && std::abs(xi) <= T(1);
     for (const fr::cycle_state st : cycle_states) {
         T q = 0;
@@ -1516,7 +1523,7 @@ void fuzz_fatigue(reader& in) {
                         {"xi"}) == x_ok);
     if (x_ok) FUZZ_CHECK(finite(dg) && dg == fr::cyclic_slip_range(*oc, xi));
     // stresses at a point of the specimen
-    const T x = in.real<T>(T(-3), T(3)), y = in.real<T>(T(0), T(3));
+    const T x = point_near_edges(T(-3), T(3)), y = in.real<T>(T(0), T(3));
     const bool point = finite(x) && finite(y) && y >= T(0) && (y > T(0) || std::abs(x) != T(1));
     const auto fin = [](const fr::stress_state<T>& v) {
         return finite(v.xx) && finite(v.yy) && finite(v.xy);
@@ -1557,14 +1564,9 @@ void fuzz_fatigue(reader& in) {
                         "fretting::cycle_fatigue::stress_range", {"xi"}) == surf);
     FUZZ_CHECK(accepted([&] { ex = F.surface_stress_xx_extremes(x); },
                         "fretting::cycle_fatigue::surface_stress_xx_extremes", {"xi"}) == surf);
-    // (within a few ulps of an edge the extremes over the cycle are -inf, +inf although the
-    // turning points are finite: a known gap, e.g. tau0 = 1, S = -0.5, xi = -1 + 1 ulp; Ruiz
-    // takes sigma+ from them)
-    const bool next_to_edge = std::abs(std::abs(x) - T(1)) <= T(4) * eps;
-    const bool inner_next_to_edge = std::abs(xi) >= T(1) - T(4) * eps;
-    if (surf && next_to_edge)
-        FUZZ_CHECK(!std::isnan(ex.min) && !std::isnan(ex.max) && ex.min <= ex.max);
-    if (surf && !next_to_edge) {
+    // (also within a few ulps of an edge, e.g. tau0 = 1, S = -0.5, xi = -1 + 1 ulp, where the
+    // extremes were -inf, +inf)
+    if (surf) {
         FUZZ_CHECK(finite(sxx) && finite(sr) && finite(ex.min) && finite(ex.max) &&
                    ex.min <= ex.max);
         FUZZ_CHECK(sxx == F.stress(fr::cycle_state::steady_max, x, T(0)).xx);
@@ -1573,34 +1575,54 @@ void fuzz_fatigue(reader& in) {
         // the turning points lie within the extremes over the cycle
         FUZZ_CHECK(ex.min <= std::min(sxx, smin0) + tol && ex.max >= std::max(sxx, smin0) - tol);
     }
-    // the edge asymptotes: c = +-2 f/pi, the pressure jump p0 at an extreme, none in the range.
-    // Where a stick zone's alpha rounds to 1 (near complete stick: 1 - alpha ~ tau0^2/2 below the
-    // rounding of 1) the zone touches both edges in the working precision and the regular parts
-    // are +-inf (a known gap: the true value ~ (2 f/pi) ln(1/(1 - alpha)) is finite); never NaN.
-    const bool touches = F.first_loading().alpha() == T(1) || oc->alpha() == T(1);
+    // the edge asymptotes: c = +-2 f/pi (to the rounding of a subnormal f too), the pressure
+    // jump p0 at an extreme, none in the range; finite also where alpha rounds to 1 (near
+    // complete stick). Only a zone on its validity limit in the working precision (|tau| =
+    // tanh(pi |lambda|/2): it touches the near edge, where the shear no longer jumps) has an
+    // infinite regular part there; never NaN.
+    const bool on_limit = fr::classify_load(tau0, bof, S).validity_limit == tau0 ||
+                          fr::classify_load(tau0, T(0), S).validity_limit == tau0;
     for (const fr::contact_edge e : {fr::contact_edge::leading, fr::contact_edge::trailing}) {
         for (const fr::cycle_state st : cycle_states) {
             const fr::edge_asymptote<T> a = F.edge_stress_xx(st, e);
             FUZZ_CHECK(finite(a.log_coefficient) && !std::isnan(a.inside) &&
                        !std::isnan(a.outside));
             FUZZ_CHECK(std::abs(std::abs(a.log_coefficient) - T(2) * f / pi_of<T>()) <=
-                       T(4) * eps * f);
-            if (touches) continue;
+                       T(4) * eps * f + T(2) * tiny_of<T>());
+            if (on_limit) continue;
             FUZZ_CHECK(finite(a.inside) && finite(a.outside));
             FUZZ_CHECK(std::abs(a.outside - a.inside - T(1)) <=
                        T(4) * eps * (T(1) + std::abs(a.inside)));
+            // similar materials without a bulk term: the regular part in closed form, in the
+            // wider type, (2/pi) (ln 2 + 2 ln tau0) at the trailing edge of the paper's solution
+            // (1 - r^2 = 2 tau0/(1 + tau0) of r = alpha/x+-), of either sign by the state and
+            // the edge
+            if (bof == T(0) && S == T(0)) {
+                using R = wider_t<T>;
+                const bool at_max =
+                    st == fr::cycle_state::first_max || st == fr::cycle_state::steady_max;
+                const R side = e == fr::contact_edge::trailing ? R(1) : R(-1);
+                const R reg = R(2) / m_pi<R>() * (m_log(R(2)) + R(2) * m_log(R(tau0)));
+                const R want = -R(1) + (at_max ? R(1) : R(-1)) * (R(f) * side * reg + R(b));
+                const R scale = R(1) + m_abs(R(f) * reg) + m_abs(R(b));
+                if (!(m_abs(R(a.inside) - want) <= R(16) * R(eps) * scale)) {
+                    std::fprintf(stderr, "edge regular part %.21Lg, closed form %.21Lg\n",
+                                 static_cast<long double>(a.inside),
+                                 static_cast<long double>(want));
+                    fuzz::fail("edge_stress_xx against (2/pi)(ln 2 + 2 ln tau0)", __LINE__);
+                }
+            }
         }
         const fr::edge_asymptote<T> r = F.edge_stress_xx_range(e);
         FUZZ_CHECK(finite(r.log_coefficient) && !std::isnan(r.inside));
-        if (!touches) FUZZ_CHECK(finite(r.inside) && r.inside == r.outside);
+        if (!on_limit) FUZZ_CHECK(finite(r.inside) && r.inside == r.outside);
     }
     // Ruiz at a point inside the contact
     const bool inner = finite(xi) && std::abs(xi) < T(1);
     fr::ruiz_values<T> rz{};
     FUZZ_CHECK(accepted([&] { rz = F.ruiz(xi); }, "fretting::cycle_fatigue::ruiz", {"xi"}) ==
                inner);
-    if (inner && inner_next_to_edge) FUZZ_CHECK(!std::isnan(rz.sigma) && rz.sigma >= T(0));
-    if (inner && !inner_next_to_edge) {
+    if (inner) {
         FUZZ_CHECK(finite(rz.sigma) && finite(rz.shear) && finite(rz.slip_range));
         FUZZ_CHECK(rz.sigma >= T(0) && rz.shear >= T(0) && rz.shear <= T(1));
         FUZZ_CHECK(rz.slip_range == F.slip_range(xi));
@@ -1616,22 +1638,21 @@ void fuzz_fatigue(reader& in) {
     const bool nu_ok = finite(nu) && nu > T(-1) && nu <= T(0.5);
     const T k = in.real<T>(T(0), T(2)), sy = in.real<T>(T(0.1), T(10));
     const bool fs_ok = nu_ok && finite(k) && k >= T(0) && finite(sy) && sy > T(0);
-    // (the same for the factor 1 + k sigma_n/sigma_y of Fatemi-Socie)
-    if (!(k <= moderate && sy >= T(1) / moderate)) return;
     fr::critical_plane<T> swt{}, fs{};
     const bool swt_acc = accepted([&] { swt = F.swt(sp, x, y); }, "fretting::cycle_fatigue::swt",
                                   {"specimen.nu", "xi", "y"});
     FUZZ_CHECK(swt_acc == (nu_ok && point));
-    const bool fs_acc = accepted(
+    // k and sigma_y over their whole ranges: where Delta gamma/2 (1 + k sigma_n,max/sigma_y)
+    // overflows, refused naming k ("overflows")
+    const bool fs_acc = accepts(
         [&] {
             fs = F.fatemi_socie(sp, {k, sy}, x, y);
         },
-        "fretting::cycle_fatigue::fatemi_socie", {"specimen.nu", "k", "yield_stress", "xi", "y"});
-    FUZZ_CHECK(fs_acc == (fs_ok && point));
+        fs_ok && point, "fretting::cycle_fatigue::fatemi_socie",
+        {"specimen.nu", "k", "yield_stress", "xi", "y"});
+    if (!fs_acc && fs_ok && point) FUZZ_CHECK(fuzz::last.parameter == "k");
     const T pi = pi_of<T>();
-    // (the planes are fuzzed for f, |b| <= 1e6: at f = 1.2e103, S = -0.5, beta/f = -0.667 a plane
-    // angle outside [0, pi) or a non-finite value was returned, an open finding)
-    if (!(f <= T(1e6) && std::abs(b) <= T(1e6))) return;
+    // (the planes over the whole accepted range of f and b, up to sqrt(max)/1e4)
     // SWT takes max(0, sigma_n,max): >= 0. Fatemi-Socie's factor 1 + k sigma_n,max/sigma_y is
     // negative where the plane's normal stress is compressive beyond sigma_y/k (the pressure p0
     // at the surface with k = 0.8, sigma_y = 0.1 p0): any sign.
@@ -1648,11 +1669,10 @@ void fuzz_fatigue(reader& in) {
     }
     // the scans along the surface and the crack (slow: one input in eight)
     if (in.choice(8) != 0) return;
-    const T d = in.real<T>(T(1e-6), T(0.25));
-    const bool d_ok = finite(d) && d > T(0) && d <= T(0.25);
-    // (an edge distance below the rounding of 1 -+ d puts the scan on the edge itself, where the
-    // inner specimen_stress_pressure refuses xi = -+1 under its own name: a known gap)
-    if (d_ok && d < T(4) * eps) return;
+    const T d = in.flag() ? in.real<T>(T(1e-6), T(0.25)) : step(eps, in.choice(5) - 1);
+    current.add(d);
+    // down to the machine epsilon (below it 1 -+ d rounds towards the edges: refused)
+    const bool d_ok = finite(d) && d >= eps && d <= T(0.25);
     fr::surface_peak<T> pk{};
     FUZZ_CHECK(accepted([&] { pk = F.largest_tensile_stress(d); },
                         "fretting::cycle_fatigue::largest_tensile_stress",
@@ -1674,12 +1694,9 @@ void fuzz_fatigue(reader& in) {
     const bool ck_acc = accepted([&] { ck = F.crack(cycle_rules64<T>(), edge, c); },
                                  "fretting::cycle_fatigue::crack", {"c"});
     if (c_ok && c > T(1e-3)) FUZZ_CHECK(ck_acc);
-    // (near complete stick the extremes over the cycle were inconsistent: long double tau0 =
-    // 1.1e-4803 gave cycle_min.K_I > cycle_max.K_I, an open finding of the same family as the edge
-    // asymptotes where alpha rounds to 1)
-    if (ck_acc && touches)
-        FUZZ_CHECK(!std::isnan(ck.steady_max.K_I) && !std::isnan(ck.steady_min.K_I));
-    if (ck_acc && !touches) {
+    // (near complete stick too: long double tau0 = 1.1e-4803 gave cycle_min.K_I >
+    // cycle_max.K_I where the cycle's range lies below the rounding of K)
+    if (ck_acc) {
         const auto fe = [](const fr::sif_estimate<T>& v) {
             return finite(v.K_I) && finite(v.K_II) && finite(v.K_I_error) && finite(v.K_II_error) &&
                    v.K_I_error >= T(0) && v.K_II_error >= T(0);
@@ -1753,8 +1770,7 @@ void fuzz_contact_cycle(reader& in) {
         FUZZ_CHECK(fuzz::last.function == "fretting::contact_cycle" ||
                    fuzz::last.function == "fretting::zero_residual");
     FUZZ_CHECK(built == valid);
-    // near complete stick: the open finding of fuzz_fatigue (tau0 >= 1e-6 only)
-    if (!built || !moderate || c.tau() < T(1e-6)) return;
+    if (!built || !moderate) return;
     const fr::contact_cycle<T>& k = *ok;
     const T eps = eps_of<T>();
     FUZZ_CHECK(k.amplitude() == c.tangential_force());
@@ -1776,19 +1792,35 @@ void fuzz_contact_cycle(reader& in) {
         FUZZ_CHECK(finite(dg) && dg >= -T(16) * eps * (c.slip_unit() + std::abs(dg)));
     }
     const T xs = in.real<T>(-T(3) * a, T(3) * a), y = in.real<T>(T(0), T(3) * a);
-    const bool point = finite(xs) && finite(y) && y >= T(0) && (y > T(0) || std::abs(xs) != a);
-    // (x/a or y/a overflowing: contact_cycle has no far-field rule, the inner cycle_fatigue
-    // refuses xi = -+inf under its own name: a known gap; not fuzzed there)
-    if (!(finite(xs / a) && finite(y / a))) return;
+    // every finite point (x/a, y/a overflowing: the far field, as contact takes it) but the
+    // surface at the edges, also where y/a underflows under an edge
+    const bool point = finite(xs) && finite(y) && y >= T(0) && (y > T(0) || std::abs(xs) != a) &&
+                       !(!(y / a > T(0)) && std::abs(xs) == a);
     fr::stress_state<T> st{};
     FUZZ_CHECK(accepted([&] { st = k.stress(fr::cycle_state::first_max, xs, y); },
-                        "fretting::contact_cycle::stress", {"x", "y"}) == point);
+                        "fretting::contact_cycle::stress", {"x", "y", "x, y"}) == point);
     if (point) FUZZ_CHECK(finite(st.xx) && finite(st.yy) && finite(st.xy));
     fr::critical_plane<T> sw{};
     const bool swt_acc = accepted([&] { sw = k.swt(xs, y); }, "fretting::contact_cycle::swt",
-                                  {"x", "y", "specimen"});
+                                  {"x", "y", "x, y", "specimen"});
     FUZZ_CHECK(swt_acc == (point && c.specimen().has_value()));
     if (swt_acc) FUZZ_CHECK(finite(sw.value) && sw.value >= T(0));
+    fr::stress_state<T> rg{};
+    FUZZ_CHECK(accepted([&] { rg = k.stress_range(xs, y); },
+                        "fretting::contact_cycle::stress_range", {"x", "y", "x, y"}) == point);
+    if (point) FUZZ_CHECK(finite(rg.xx) && finite(rg.yy) && finite(rg.xy));
+    // the scans, in metres: edge distances down to a epsilon
+    if (in.choice(8) != 0) return;
+    const T d = in.flag() ? in.real<T>(T(1e-6) * a, a / T(4)) : a * step(eps, in.choice(5) - 1);
+    current.add(d);
+    const bool d_ok = finite(d) && d > T(0) && d <= a / T(4) && d / a >= eps;
+    fr::surface_peak<T> pk{};
+    FUZZ_CHECK(accepted([&] { pk = k.largest_stress_range(d); },
+                        "fretting::contact_cycle::largest_stress_range",
+                        {"edge_distance"}) == d_ok);
+    if (d_ok)
+        FUZZ_CHECK(finite(pk.value) && pk.value >= T(0) &&
+                   std::abs(pk.position) <= T(2) * a * (T(1) + T(4) * eps));
 }
 
 // ------------------------------------------------------------------------------- dispatch

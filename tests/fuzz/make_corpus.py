@@ -190,6 +190,73 @@ public["regression-inverse-full-slip-force-subnormal"] = base64.b64decode(
     "SwB7/eEBACBpcyBvdRMpJNBg7v4EAAAALTB5MTBfAAAAAABvAAAAAAAAAGlzICBhbGxvd2VkCCByJW5nIPD31v2j"
     "AQAKSwB7/aMBAAogBv/vBg==")
 
+def raw_ld_of(x):
+    """control 0 of the long double nearest the Python float x (every double is one)."""
+    import math
+    if x == 0:
+        return raw_ld(0, 0, math.copysign(1.0, x) < 0)
+    fr, ex = math.frexp(abs(x))
+    return raw_ld(int(fr * 2**64), ex - 1 + 16383, x < 0)
+
+
+def fatigue_seed(p, tau0, f, b, S=None, xi=None, x=None, y=0.1, scans=False, d_eps=True,
+                 c=0.3, leading=False):
+    """An input of fuzz_fatigue (entry 13): tau0 (None: 1 by the choice byte), S, beta/f = 0,
+    f, b, the points xi and x (a value, or ('edge', -1 or 1, k ulps) a few ulps from an edge),
+    y, the specimen and Fatemi-Socie constants shaped, then the scans and the crack."""
+    r = (lambda v: raw(v, p)) if p != LONG_DOUBLE else raw_ld_of
+    out = head(13, p)
+    out += byte(0) if tau0 is None else byte(1) + (tau0 if isinstance(tau0, bytes) else r(tau0))
+    out += byte(0) if S is None else byte(1) + r(S)
+    out += byte(1)  # beta/f = 0
+    out += r(f) + r(b)
+    for v in (xi, x):
+        if isinstance(v, tuple):
+            out += byte(0) + byte(1 if v[1] > 0 else 0) + byte(4 + v[2])
+        else:
+            out += byte(1) + r(0.3 if v is None else v)
+    out += r(y)
+    out += shaped(0.8) + byte(0) + shaped(0.4) + shaped(0.3)  # nu, plane strain, k, sigma_y
+    if not scans:
+        return out + byte(1)
+    out += byte(0)  # the scans and the crack
+    out += byte(0) + byte(1) if d_eps else byte(1) + shaped(0.01)
+    out += shaped((c - 1e-3) / (2 - 1e-3)) + byte(1 if leading else 0)
+    return out
+
+
+# edge asymptotes near complete stick (alpha rounds to 1): +-inf before; tau0 = 2.65e-309
+# (double), 1e-20 (float), 1e-4900 (long double); the scans at d = epsilon and the crack too
+public["regression-fatigue-edge-complete-stick"] = fatigue_seed(DOUBLE, 2.65e-309, 0.5, 0.25,
+                                                                scans=True)
+public["regression-fatigue-edge-complete-stick-float"] = fatigue_seed(FLOAT, 1e-20, 0.5, -0.25,
+                                                                      scans=True)
+m, e = ld_power_of_ten(-4900)
+public["regression-fatigue-edge-complete-stick-long-double"] = fatigue_seed(
+    LONG_DOUBLE, raw_ld(m, e), 0.5, 0.25, scans=True)
+# the crack near complete stick: cycle_min.K_II above cycle_max.K_II (long double tau0 =
+# 1e-4803, f = 1.23613, b = 0.686616, c = 0.824576, leading edge)
+m, e = ld_power_of_ten(-4803)
+public["regression-fatigue-crack-complete-stick"] = fatigue_seed(
+    LONG_DOUBLE, raw_ld(m, e), 1.23613, 0.686616, scans=True, d_eps=False, c=0.824576,
+    leading=True)
+# the surface extremes over the cycle and Ruiz an ulp from the leading edge (tau0 = 1,
+# S = -0.5): -inf, +inf before
+for p, pname in ((DOUBLE, ""), (FLOAT, "-float"), (LONG_DOUBLE, "-long-double")):
+    public["regression-fatigue-extremes-next-to-edge" + pname] = fatigue_seed(
+        p, None, 0.5, 0.0, S=-0.5, xi=("edge", -1, 1), x=("edge", -1, 1))
+# Ruiz's q_peak near complete stick next to the trailing edge (double tau0 = 2.41e-8, xi = 1 -
+# 3 ulp): 1.35 > f p0 from the rounded ends of the increment zones (the libFuzzer input as found)
+public["regression-fatigue-ruiz-shear-complete-stick"] = base64.b64decode(
+    "Ddopsv2Io2cAAAAAAAAAAAAAAAAAAAAAAAAACgAAAAAAAIJbKoKtjzT1bfPI2l0A07OJvbJWvGRJD4zAaogOtOK//d8h"
+    "w+5qPwcuEiBpcyBvdXRzaWRlIHRoZSBhbGxvd2VkIHJhbmdlIA==")
+# contact_cycle far from a small contact (float x = -1e38, a = 0.01): refused by the inner
+# cycle_fatigue::stress as xi = -inf before; then the scans at d = a epsilon
+public["regression-contact-cycle-far-field"] = (
+    head(14, FLOAT) + byte(1) + shaped(0.01) + raw(0.01, FLOAT) + raw(0.5, FLOAT) + raw(0.5, FLOAT)
+    + shaped(0.5) + shaped(0.5) + byte(1) + byte(0) + shaped(0.5) + raw(-1e38, FLOAT)
+    + raw(1e-3, FLOAT) + byte(0) + byte(0) + byte(1))
+
 # --- shaped valid arguments for every entry and precision ------------------------------------
 rng = random.Random(17)
 names = ["materials", "stick_zone", "alpha_eps", "shear_forms", "full_slip", "worn_profile",
