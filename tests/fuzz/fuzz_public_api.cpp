@@ -1604,7 +1604,12 @@ void fuzz_fatigue(reader& in) {
                 const R side = e == fr::contact_edge::trailing ? R(1) : R(-1);
                 const R reg = R(2) / m_pi<R>() * (m_log(R(2)) + R(2) * m_log(R(tau0)));
                 const R want = -R(1) + (at_max ? R(1) : R(-1)) * (R(f) * side * reg + R(b));
-                const R scale = R(1) + m_abs(R(f) * reg) + m_abs(R(b));
+                // the terms' magnitudes (the sum cancels where tau0 ~ 0.7: ln 2 + 2 ln tau0 ~ 0):
+                // (2/pi) (ln 2 + 2 |ln(1 - r^2)| + 2 ln(1 + r^2)), |ln(1 - r^2)| <= |ln tau0| + 1
+                const R terms =
+                    R(2) / m_pi<R>() *
+                    (m_log(R(2)) + R(2) * (m_abs(m_log(R(tau0))) + R(1)) + R(2) * m_log(R(2)));
+                const R scale = R(1) + R(f) * terms + m_abs(R(b));
                 if (!(m_abs(R(a.inside) - want) <= R(16) * R(eps) * scale)) {
                     std::fprintf(stderr, "edge regular part %.21Lg, closed form %.21Lg\n",
                                  static_cast<long double>(a.inside),
