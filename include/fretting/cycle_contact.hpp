@@ -285,12 +285,13 @@ private:
                         "the stresses are singular at the contact edges");
         const Real xi = far_field(x / a_);
         yn = far_field(y / a_);
-        if (!(yn > Real(0)) && abs(xi) == Real(1))
-            throw input_error(
-                fn, "x, y", detail::format_value(x) + ", " + detail::format_value(y),
-                "(x/a, y/a) != (-+1, 0) in this precision, a = " + detail::format_value(a_) + " m",
-                "the point rounds onto a contact edge in units of a, where the "
-                "surface stresses are singular");
+        // (as contact: x/a is -+1 only for x = -+a, the quotient being correctly rounded)
+        if (!(yn > Real(0) || abs(xi) != Real(1)))
+            throw input_error(fn, "x", detail::format_value(x),
+                              "x/a != -1 and x/a != 1 in this precision where y/a = 0 (m), a = " +
+                                  detail::format_value(a_),
+                              "the point is within the rounding of a contact edge, where the "
+                              "surface stresses are singular");
         return xi;
     }
     static Real far_field(const Real& v) {

@@ -273,9 +273,9 @@ TEST_CASE("contact_cycle far from a small contact: the far field, as contact tak
     const fretting::contact_cycle<double> cd(kd);
     const double y_tiny = std::numeric_limits<double>::denorm_min();
     REQUIRE(y_tiny / 3.0 == 0.0);
-    CHECK_THROWS_WITH(
-        cd.stress(cycle_state::steady_max, 3.0, y_tiny),
-        Contains("fretting::contact_cycle::stress") && Contains("rounds onto a contact edge"));
+    CHECK_THROWS_WITH(cd.stress(cycle_state::steady_max, 3.0, y_tiny),
+                      Contains("fretting::contact_cycle::stress") &&
+                          Contains("within the rounding of a contact edge"));
     CHECK(std::isfinite(cd.stress(cycle_state::steady_max, 3.0, 1e-300).xx));
 }
 

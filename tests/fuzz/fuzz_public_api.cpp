@@ -1803,16 +1803,16 @@ void fuzz_contact_cycle(reader& in) {
                        !(!(y / a > T(0)) && std::abs(xs) == a);
     fr::stress_state<T> st{};
     FUZZ_CHECK(accepted([&] { st = k.stress(fr::cycle_state::first_max, xs, y); },
-                        "fretting::contact_cycle::stress", {"x", "y", "x, y"}) == point);
+                        "fretting::contact_cycle::stress", {"x", "y"}) == point);
     if (point) FUZZ_CHECK(finite(st.xx) && finite(st.yy) && finite(st.xy));
     fr::critical_plane<T> sw{};
     const bool swt_acc = accepted([&] { sw = k.swt(xs, y); }, "fretting::contact_cycle::swt",
-                                  {"x", "y", "x, y", "specimen"});
+                                  {"x", "y", "specimen"});
     FUZZ_CHECK(swt_acc == (point && c.specimen().has_value()));
     if (swt_acc) FUZZ_CHECK(finite(sw.value) && sw.value >= T(0));
     fr::stress_state<T> rg{};
     FUZZ_CHECK(accepted([&] { rg = k.stress_range(xs, y); },
-                        "fretting::contact_cycle::stress_range", {"x", "y", "x, y"}) == point);
+                        "fretting::contact_cycle::stress_range", {"x", "y"}) == point);
     if (point) FUZZ_CHECK(finite(rg.xx) && finite(rg.yy) && finite(rg.xy));
     // the scans, in metres: edge distances down to a epsilon
     if (in.choice(8) != 0) return;
