@@ -7,7 +7,9 @@
 //    units of DBL_EPSILON);
 //  - the extremes over the cycle (SWT, Fatemi-Socie, the surface sigma_xx extremes, Ruiz's
 //    sigma+) at surface points that start to slip during the half-cycle (the stress history has
-//    a cusp at that instant), in double against cpp_bin_float_50.
+//    a cusp at that instant), in double against cpp_bin_float_50;
+//  - the edge asymptotes near complete stick (alpha rounding to 1 in double) against the
+//    50-digit surface stress at 2^-130 from the edges.
 #include "catch.hpp"
 
 #include <fretting/fatigue.hpp>
@@ -241,4 +243,56 @@ TEST_CASE("extremes over the cycle at points that start to slip during the half-
     CHECK(w_fs < 1);
     CHECK(w_ext < 1);
     CHECK(w_ruiz < 1);
+}
+
+TEST_CASE("edge asymptotes near complete stick: double against the surface stress in 50 digits",
+          "[fatigue][mp]") {
+    // alpha rounds to 1 in double here; the reference is the 50-digit surface stress at the
+    // distance d = 2^-130 = 7.3e-40 from the edge (far below the zones' gaps, ~tau0^2; a power of
+    // two, so that 1 -+ d and the distance back are exact in 166 bits) less c ln(1/d): an
+    // independent route to the constant C of the asymptote (error O(d/gap))
+    struct near_case {
+        double tau0, S;
+    };
+    const near_case near_cases[] = {{1e-9, 0.0},  {1e-9, 3e-10},  {1e-9, -6e-10},
+                                    {1e-6, 5e-7}, {3e-12, 1e-12}, {2e-8, -1.2e-8}};
+    const double f = 0.7, b = 0.2;
+    const mp d = ldexp(mp(1), -130);
+    double worst = 0;  // ulps
+    for (const auto& k : near_cases) {
+        const auto cd = fretting::solve_steady_cycle(k.tau0, 0.0, k.S);
+        const auto cm = fretting::solve_steady_cycle(mp(k.tau0), mp(0), mp(k.S));
+        const auto fd = fretting::solve_cycle_fatigue(cd, f, fretting::bulk_stress_over_p0<>{b});
+        const fretting::cycle_fatigue<mp> fm(cm, mp(f), fretting::bulk_stress_over_p0<mp>{mp(b)});
+        REQUIRE(cd.alpha() > 1 - 1e-11);
+        for (auto edge : {contact_edge::leading, contact_edge::trailing}) {
+            const mp xe = edge == contact_edge::trailing ? mp(1) : mp(-1);
+            const mp inside = xe * (1 - d), outside = xe * (1 + d);
+            for (auto st : {cycle_state::first_max, cycle_state::steady_min}) {
+                const auto a = fd.edge_stress_xx(st, edge);
+                const mp c = fm.edge_stress_xx(st, edge).log_coefficient;
+                const mp log_term = c * log(1 / d);
+                const mp want_in = fm.surface_stress_xx(st, inside) - log_term;
+                const mp want_out = fm.surface_stress_xx(st, outside) - log_term;
+                CAPTURE(k.tau0, k.S, static_cast<int>(edge), static_cast<int>(st));
+                REQUIRE(std::isfinite(a.inside));
+                const double ulp_in = std::fabs(std::nextafter(a.inside, 1e300) - a.inside),
+                             ulp_out = std::fabs(std::nextafter(a.outside, 1e300) - a.outside);
+                const double e_in = (abs(mp(a.inside) - want_in) / ulp_in).convert_to<double>();
+                const double e_out = (abs(mp(a.outside) - want_out) / ulp_out).convert_to<double>();
+                CHECK(e_in < 16);
+                CHECK(e_out < 16);
+                worst = std::max({worst, e_in, e_out});
+            }
+            const auto r = fd.edge_stress_xx_range(edge);
+            const mp c = fm.edge_stress_xx_range(edge).log_coefficient;
+            const mp want = fm.surface_stress_xx_range(inside) - c * log(1 / d);
+            const double ulp = std::fabs(std::nextafter(r.inside, 1e300) - r.inside);
+            const double e = (abs(mp(r.inside) - want) / ulp).convert_to<double>();
+            CHECK(e < 16);
+            worst = std::max(worst, e);
+        }
+    }
+    WARN("edge asymptotes near complete stick, double against 50 digits: " << worst << " ulps");
+    CHECK(worst < 16);
 }
