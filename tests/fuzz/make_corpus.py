@@ -291,6 +291,11 @@ gsl["regression-stress-route-on-validity-limit"] = (
     + raw(0.0) + byte(0) + byte(1) + raw(0.811803395490984791572) + raw(0.5) + raw(0.679792844175408861318)
     + byte(1) + raw(-1.0))
 
+# gsl::shear_route_gaps with a near-side gap of 3.9e-32 (beta/f = 1, tau = -(validity_limit +
+# 1 ulp), t = 0.89): QAWC over the whole zone failed, GSL_ESING (as found)
+gsl["regression-shear-route-gaps-near-singularity"] = base64.b64decode(
+    "6+KmWAACAG17n/Lipljx8fHx8fHx8fHx8fHx8fHx8fEAAgAAAADZcMLvPwEAAA==")
+
 # eqn (8) by gsl::shear_route next to the edge (lambda = -2.439, tau 1.3e-6 (1 - L) above the
 # limit, near-side gap 1.5e-16): the rounding of (alpha, eps) leaves the gap its absolute error,
 # route - closed form 2.3e-8 (the libFuzzer input as found; out of the checked domain since)

@@ -232,3 +232,27 @@ TEST_CASE("fuzz regression: a steady stick zone of the cycle route other than th
         CHECK(std::abs(run.steady_shear_min(x) - closed_end) <= 1e-10);
     }
 }
+
+TEST_CASE("fuzz regression: eqn (8) from the gaps where the near-side gap is 1e-32 .. 1e-9",
+          "[fuzz]") {
+    // beta/f = 1, tau = -(validity_limit + 1 ulp): gap_minus = 3.9e-32. QAWC over the whole
+    // zone failed (GSL_ESING) on the log near-singularity of width sqrt(2 gap/alpha) ~ 7e-16 at
+    // theta = 0 (gaps below 1e-32 were split off, larger ones not)
+    const double bof = 1.0, L = fr::validity_limit(bof);
+    double tau = L;
+    for (int k = 0; k < 40; ++k) {
+        tau = std::nextafter(tau, 1.0);
+        if (k > 0 && k % 4 != 0) continue;
+        const auto s = fr::solve_stick_zone(-tau, bof);
+        const double root = std::sqrt((1 - tau) * (1 + tau) * ((1 - L) * (1 + L)));
+        const double gm = (tau - L) * (tau - L) / (((1 - tau) + tau * (1 - L)) + root);
+        const double gp = (tau + L) * (tau + L) / ((1 + tau * L) + root);
+        REQUIRE(gm > 0);
+        REQUIRE(gm < 1e-8);
+        for (const double t : {-0.99, -0.5, 0.0, 0.5, 0.890196078431372495032, 0.999}) {
+            fr::gsl::integration_result q{0, 0, 0};
+            REQUIRE_NOTHROW(q = fr::gsl::shear_route_gaps(s.alpha(), gm, gp, bof, t));
+            CHECK(std::abs(q.value - fr::stick_zone_shear(s, t)) <= 1e-12);
+        }
+    }
+}

@@ -312,27 +312,62 @@ inline integration_result stick_pv_integral_gaps(double alpha, double gap_minus,
     // and integrated by QAGS, whose extrapolation converges to the integral of the gap = 0 limit
     // (as in stick_reduction_integral_gaps: off by ~2 pi sqrt(2 gap), below 1e-15 there, added to
     // the estimate). Larger gaps QAWC resolves as it is.
-    constexpr double log_gap = 1e-32;
-    const double lo = gm < log_gap ? 0.5 * th0 : 0.0;
-    const double hi = gp < log_gap ? 0.5 * (pi + th0) : pi;
+    // Gaps in [1e-32, 1e-8) leave a near-singularity of width w = sqrt(2 gap/alpha) in theta at
+    // that end (gap + 2 alpha sin^2(theta/2) ~ gap + alpha theta^2/2), too narrow for QAWC's
+    // bisection as well (GSL_ESING at gap = 3.9e-32): that end is split off too and integrated
+    // by QAG on pieces graded from the end (w, 4 w, 16 w, ...), exact for the gap given.
+    constexpr double log_gap = 1e-32, near_gap = 1e-8;
+    const double lo = gm < near_gap ? 0.5 * th0 : 0.0;
+    const double hi = gp < near_gap ? 0.5 * (pi + th0) : pi;
     integration_result p1{0, 0, 0}, p2{0, 0, 0};
     const auto add = [](integration_result& to, const integration_result& r) {
         to.value += r.value;
         to.abserr += r.abserr;
         to.evaluations += r.evaluations;
     };
+    // The end theta = pi of the graded pieces in u = pi - theta, exact: theta itself carries an
+    // absolute error of eps_d pi there, as wide as the near-singularity.
+    const auto g_u = [=](double u) {
+        const double sn = std::cos(0.5 * u), cs = std::sin(0.5 * u);
+        constexpr double tiny = std::numeric_limits<double>::min();
+        return std::log(std::fmax(gm + 2 * alpha * sn * sn, tiny) /
+                        std::fmax(gp + 2 * alpha * cs * cs, tiny)) +
+               pi * lambda;
+    };
+    const double pm0 = pi - th0;  // theta - th0 = pm0 - u
+    const auto f1u = [=](double u) {
+        const double dd = pm0 - u;
+        return 2 * g_u(u) * xcot(0.5 * dd) / dd;
+    };
+    const auto f2u = [=](double u) {
+        const double th = pi - u, d = 0.5 * (th + th0), dc = 0.5 * (th - c2);
+        return 2 * g_u(u) * (dc == 0 ? 1.0 : dc * std::cos(d) / std::sin(d)) / (th - c2);
+    };
     const std::array<std::array<double, 2>, 2> ends{{{0.0, lo}, {hi, pi}}};
     for (std::size_t i = 0; i < 2; ++i) {
         const double a = ends[i][0], b = ends[i][1];
         if (!(b > a)) continue;
-        const double bias = 2 * pi * std::sqrt(2 * (i == 0 ? gm : gp));
-        const auto run = [&](const auto& h) {
-            integration_result r = detail::accept_roundoff([&] { return qags(h, a, b, tol); });
-            r.abserr += bias;
+        const double gap = i == 0 ? gm : gp;
+        const auto run = [&](const auto& h, const auto& hu) {
+            if (gap < log_gap) {
+                integration_result r = detail::accept_roundoff([&] { return qags(h, a, b, tol); });
+                r.abserr += 2 * pi * std::sqrt(2 * gap);
+                return r;
+            }
+            integration_result r{0, 0, 0};
+            const double width = b - a, w = std::sqrt(2 * gap / alpha);
+            for (double d0 = 0, d1 = w; d0 < width; d0 = d1, d1 *= 4) {
+                const double da = std::fmin(d1, width);
+                // (each piece smooth on its scale: QAG, 21 points; QAGS's extrapolation
+                // reported GSL_ESING on pieces of width 1e-15 whose estimate was 1e-28)
+                add(r, detail::accept_roundoff([&] {
+                        return i == 0 ? qag(h, a + d0, a + da, tol, 2) : qag(hu, d0, da, tol, 2);
+                    }));
+            }
             return r;
         };
-        add(p1, run([=](double th) { return f1(th) / (th - th0); }));
-        add(p2, run([=](double th) { return f2(th) / (th - c2); }));
+        add(p1, run([=](double th) { return f1(th) / (th - th0); }, f1u));
+        add(p2, run([=](double th) { return f2(th) / (th - c2); }, f2u));
     }
     add(p1, detail::accept_roundoff([&] { return qawc(f1, lo, hi, th0, tol); }));
     add(p2, detail::accept_roundoff([&] { return qawc(f2, lo, hi, c2, tol); }));
