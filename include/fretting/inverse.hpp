@@ -274,6 +274,13 @@ Real full_slip_amplitude_at_f_min(const char* fn, const inverse_setup<Real>& s) 
     return upper;
 }
 
+/// f = 1/y from the solver's y in [1/f_max, 1/k], kept in [k, f_max]: 1/(1/f) may round an ulp
+/// outside.
+template <class Real>
+Real friction_in_range(const inverse_setup<Real>& s, const Real& f) {
+    return f < s.k ? s.k : (f > s.f_max ? s.f_max : f);
+}
+
 /// friction_from_slip_amplitude with a given solver (the core's and the GSL one share this).
 template <class Real, class Solve>
 Real friction_from_amplitude(const char* fn, const inverse_setup<Real>& s, const Real& amplitude,
@@ -308,9 +315,9 @@ Real friction_from_amplitude(const char* fn, const inverse_setup<Real>& s, const
                           "representable");
     // the ends as the solver sees them (1/(1/f) may be an ulp off f): an amplitude within the
     // rounding of an end's has that end as its root
-    if (!(F(hi) > Real(0))) return hi == y_k ? s.k : Real(1) / hi;
-    if (!(F(lo) < Real(0))) return unbounded ? Real(1) / lo : s.f_max;
-    return Real(1) / solve(F, lo, hi);
+    if (!(F(hi) > Real(0))) return hi == y_k ? s.k : friction_in_range(s, Real(1) / hi);
+    if (!(F(lo) < Real(0))) return unbounded ? friction_in_range(s, Real(1) / lo) : s.f_max;
+    return friction_in_range(s, Real(1) / solve(F, lo, hi));
 }
 
 /// friction_from_stick_width with a given solver.
@@ -358,9 +365,9 @@ Real friction_from_width(const char* fn, const inverse_setup<Real>& s, const Rea
     // to f_min, and next to a finite f_max where the zone reaches an edge); a width within the
     // rounding of an end's zone has that end as its root (an end of the search of an unbounded
     // range may be the root itself)
-    if (!(F(hi) < Real(0))) return hi == y_k ? s.k : Real(1) / hi;
-    if (!(F(lo) > Real(0))) return unbounded ? Real(1) / lo : s.f_max;
-    return Real(1) / solve(F, lo, hi);
+    if (!(F(hi) < Real(0))) return hi == y_k ? s.k : friction_in_range(s, Real(1) / hi);
+    if (!(F(lo) > Real(0))) return unbounded ? friction_in_range(s, Real(1) / lo) : s.f_max;
+    return friction_in_range(s, Real(1) / solve(F, lo, hi));
 }
 
 /// The core's solver: Brent on [lo, hi] to a few ulps of y, the midpoint of the final bracket

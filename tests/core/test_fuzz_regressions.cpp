@@ -386,6 +386,33 @@ TEST_CASE("fuzz regression: an unloaded dissimilar contact whose f P validity_li
     CHECK(w == "fretting::contact / Q");
 }
 
+TEST_CASE("fuzz regression: the friction from a measurement stays within its range", "[fuzz]") {
+    // long double, A = 1e-3926, a range of a few ulps of f: 1/y of the solver's root y rounded
+    // an ulp above f_max (friction_from_stick_width returned f_max + 1 ulp)
+    if constexpr (std::numeric_limits<long double>::digits == 64 &&
+                  std::numeric_limits<long double>::min_exponent10 < -4900) {
+        using T = long double;
+        const T A = 1.02087738823735180473e-3926L, beta = -0.449019607843137254905L,
+                P = 50965133.3687492799618L, a = 0.0470741431307069810567L,
+                k = -0.0308517049942547957669L;
+        const fr::contact_loads<T> l{A, beta, P, k * P, a, 0};
+        const auto w = fr::stick_width_range(l);
+        const auto r = fr::slip_amplitude_range(l);
+        for (int i = 0; i <= 64; ++i) {
+            const T fw = fr::friction_from_stick_width(l, w.upper * T(i) / T(64));
+            CHECK(fw >= w.f_min);
+            CHECK(fw <= w.f_max);
+            // (the amplitudes of so narrow a range are flat to their rounding: lower may exceed
+            // upper by an ulp, and the amplitude problem accepts only the measurements between)
+            const T amp = r.lower + (r.upper - r.lower) * T(i) / T(64);
+            if (!(amp >= r.lower && amp <= r.upper)) continue;
+            const T fa = fr::friction_from_slip_amplitude(l, amp);
+            CHECK(fa >= r.f_min);
+            CHECK(fa <= r.f_max);
+        }
+    }
+}
+
 TEST_CASE("fuzz regression: loads whose rounding leaves no friction coefficient", "[fuzz]") {
     // Q = 3.6e-311, P = 9.3e-310 (subnormal): tau = |Q|/(f P) steps from above 1 at f_min - ulp
     // to 1 - 2 ulp at f_min, below the validity limit 1 - 1 ulp: no f is a load of the model.

@@ -141,6 +141,11 @@ public["regression-inverse-bulk-slack-underflow"] = base64.b64decode(
 public["regression-boundary-cycle-reversal-limit-float"] = base64.b64decode(
     "KgEAAAAAQQCJje3///90Z/50GY0AZ0osAAAAjQ==")
 
+# friction_from_stick_width (long double, A = 1e-3926, a range a few ulps wide): 1/y of the
+# solver's root rounded an ulp above f_max (as found)
+public["regression-inverse-root-above-f-max"] = base64.b64decode(
+    "q/z+//Gf8vQNDQ0NDQ0NDQ0NDQ0NDQ0NDQ0NDQwNDQ0NDSQNDQ0MDQ0NDQMkDQ18vkEAY0UAAABhRA==")
+
 # contact (long double) with Q = tau f P underflowing to -0 and a representable bulk term whose
 # denominator f p0 A overflows: the harness's reference took the term as 0 (as found)
 public["regression-contact-unloaded-bulk-term"] = base64.b64decode(
