@@ -108,7 +108,8 @@ slip_frame<Real> make_slip_frame(const stick_zone<Real>& s) {
 /// right zone (u > alpha, towards the trailing edge) with v = |u|. The left zone is the same
 /// with (x-, 1 - eps, s-) and (x+, 1 + eps, s+) swapped and the gradient negated:
 ///   xP, xQ  : x at the far / the near contact edge of the zone (right zone: x-, x+),
-///   cQ      : 1 + eps for the right zone (the near edge is at v = cQ),
+///   cQ      : 1 + eps for the right zone (the near edge is at v = cQ; not passed: cQ + alpha
+///             is formed as gQ + 2 alpha),
 ///   sP, sQ  : s- and s+ for the right zone,
 ///   m, n    : 1 - xi and 1 + xi for the right zone (distance to the near / far edge),
 ///   gQ      : the gap cQ - alpha between the stick zone and the near edge (gp for the right zone).
@@ -121,8 +122,8 @@ struct zone_value {
 /// With Gradient = false only slip_pi is computed (gradient_pi is left 0).
 template <bool Gradient, class Real>
 zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real& m, const Real& n,
-                           const Real& xP, const Real& xQ, const Real& cQ, const Real& sP,
-                           const Real& sQ, const Real& gQ) {
+                           const Real& xP, const Real& xQ, const Real& sP, const Real& sQ,
+                           const Real& gQ) {
     using std::atanh;
     using std::log;
     using std::log1p;
@@ -131,17 +132,17 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
     const Real zero(0), one(1), two(2), four(4), half = one / two;
     const Real alpha = fr.alpha;
     if (!(sQ > zero) || !(v > alpha)) return {zero, zero};  // empty zone or its stick end
-    // The gradient takes the distance from the stick-zone end as vm = gQ - m, from the exact gap
-    // and the exact distance m to the near edge: v - alpha from the rounded eps and alpha carries
-    // their rounding (~DBL_EPSILON), which next to a tiny gap is the gradient's whole error
-    // (~sqrt(vm): relative DBL_EPSILON/vm; docs/slip.md, "Conditioning"). A point of the rounded
-    // slip zone that lies in the exact stick zone has vm <= 0 and gradient 0. The slip keeps
-    // v - alpha: the batch kernels (detail/batch_kernels.inc) evaluate the same expressions.
-    const Real vm = Gradient ? gQ - m : v - alpha;
+    // The distance from the stick-zone end is taken as vm = gQ - m, from the exact gap and the
+    // exact distance m to the near edge: v - alpha from the rounded eps and alpha carries their
+    // rounding (~DBL_EPSILON), which next to a tiny gap is the whole error of the slip (~vm^(3/2))
+    // and of the gradient (~sqrt(vm)): relative ~DBL_EPSILON/vm (docs/slip.md, "Conditioning").
+    // A point of the rounded slip zone that lies in the exact stick zone has vm <= 0: slip and
+    // gradient 0. The batch kernels (detail/batch_kernels.inc) evaluate the same expressions.
+    const Real vm = gQ - m;
     if (!(vm > zero)) return {zero, zero};
-    const Real vv = Gradient ? alpha + vm : v;  // v, and cQ + alpha = gQ + 2 alpha
-    const Real cQ_plus_alpha = Gradient ? gQ + two * alpha : cQ + alpha;
-    const Real T = sqrt(vm / (vv + alpha));  // tanh(theta/2), cosh(theta) = v/alpha
+    const Real vv = alpha + vm;                   // v
+    const Real cQ_plus_alpha = gQ + two * alpha;  // cQ + alpha
+    const Real T = sqrt(vm / (vv + alpha));       // tanh(theta/2), cosh(theta) = v/alpha
     if (T <= half) {
         // Half-angle form (docs/slip.md, "Near the stick zone"): x = alpha e^p etc.,
         // tP = tanh(p/2) = (xP - alpha)/(xP + alpha), tQ likewise; the first-order terms of the
@@ -187,7 +188,7 @@ zone_value<Real> zone_slip(const slip_frame<Real>& fr, const Real& v, const Real
         A2 = log1p(arg2);
     } else {
         // xQ - w = m (1 + (cQ + v)/(sQ + S)): no cancellation near the contact edge.
-        const Real near = m * (one + (Gradient ? cQ_plus_alpha + vm : cQ + v) / (sQ + S));
+        const Real near = m * (one + (cQ_plus_alpha + vm) / (sQ + S));
         A2 = near > zero ? log(near / (xQ - wp)) : -std::numeric_limits<Real>::infinity();
     }
     const Real L = log1p((vm + S) / alpha);  // acosh(v/alpha)
@@ -230,8 +231,8 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
     // zone form: the latter forms u -+ alpha from the rounded eps, alpha, which next to an edge
     // of a narrow slip zone (|eps0| -> 1) loses ~DBL_EPSILON/(zone width) relatively.
     if (u > fr.alpha) {
-        zone_value<Real> r = zone_slip<Gradient>(fr, u, m_right, n_right, fr.xm, fr.xp,
-                                                 one + fr.eps, fr.sm, fr.sp, fr.gp);
+        zone_value<Real> r =
+            zone_slip<Gradient>(fr, u, m_right, n_right, fr.xm, fr.xp, fr.sm, fr.sp, fr.gp);
         if (m_right == zero && fr.sp > zero) {
             r.slip_pi = edge_entropy_of_difference(fr.sp, fr.one_plus_t, fr.one_minus_t,
                                                    fr.one_minus_th, fr.one_plus_th);
@@ -239,8 +240,8 @@ zone_value<Real> positive_slip(const slip_frame<Real>& fr, const Real& xi) {
         return r;
     }
     if (u < -fr.alpha) {
-        zone_value<Real> r = zone_slip<Gradient>(fr, -u, n_right, m_right, fr.xp, fr.xm,
-                                                 one - fr.eps, fr.sp, fr.sm, fr.gm);
+        zone_value<Real> r =
+            zone_slip<Gradient>(fr, -u, n_right, m_right, fr.xp, fr.xm, fr.sp, fr.sm, fr.gm);
         if (n_right == zero && fr.sm > zero) {
             r.slip_pi = edge_entropy_of_difference(fr.sm, fr.one_plus_t, fr.one_minus_t,
                                                    fr.one_plus_th, fr.one_minus_th);

@@ -94,7 +94,7 @@ worst_case check_type() {
                                          << e << " x (1 ulp + load condition)");
                         CHECK(e <= 16);
                         worst.gradient = std::max(worst.gradient, e);
-                        // the slip itself (measured, not asserted: see docs/robustness.md)
+                        // the slip itself (measured; asserted in test_slip_gaps.cpp)
                         const mp sref = exact_slip(mp(tau), mp(lambda), x);
                         const mp sbound =
                             eps_type * abs(sref) +

@@ -311,7 +311,7 @@ FRETTING_BATCH_TARGET inline vfloat vlog(vfloat y) noexcept {
 template <class Real>
 struct side_lanes {
     using V = typename lanes<Real>::V;
-    V xP, xQ, cQ, sQ, tP, tQ, k, one_minus_tP, one_minus_tQ, cQ_plus_alpha;
+    V xP, xQ, cQ, sQ, tP, tQ, k, one_minus_tP, one_minus_tQ, cQ_plus_alpha, gQ;
 };
 
 template <class Real>
@@ -332,6 +332,7 @@ FRETTING_BATCH_TARGET inline side_lanes<Real> pick_side(const slip_setup<Real>& 
     s.one_minus_tP = right ? z + r.one_minus_tP : z + l.one_minus_tP;
     s.one_minus_tQ = right ? z + r.one_minus_tQ : z + l.one_minus_tQ;
     s.cQ_plus_alpha = right ? z + r.cQ_plus_alpha : z + l.cQ_plus_alpha;
+    s.gQ = right ? z + r.gQ : z + l.gQ;
     return s;
 }
 
@@ -351,16 +352,19 @@ FRETTING_BATCH_TARGET inline typename lanes<Real>::V slip_lanes(
     const M left = u < -alpha;
     const M nonempty =
         right ? M{} + (k.side[0].nonempty ? -1 : 0) : M{} + (k.side[1].nonempty ? -1 : 0);
-    const M active = (right | left) & nonempty;  // else the stick zone or an empty zone: 0
-    if (!any(active)) {
+    const M in_zone = (right | left) & nonempty;  // else the stick zone or an empty zone: 0
+    if (!any(in_zone)) {
         scalar = M{};
         return zero;
     }
     const side_lanes<Real> sd = pick_side(k, right);
-    const V v = right ? u : -u;
     const V m = right ? one - xp : one + xp;  // distance to the near edge
     const V n = right ? one + xp : one - xp;  // distance to the far edge
-    const V vm = v - alpha;
+    // The distance from the stick-zone end from the exact gap and m, as zone_slip() forms it
+    // (v - alpha would carry the rounding of eps and alpha); vm <= 0: the exact stick zone, 0.
+    const V vm = sd.gQ - m;
+    const M active = in_zone & (vm > zero);
+    const V v = alpha + vm;
     const V vpa = v + alpha;
     // Inactive lanes get harmless arguments (v = 2 alpha): no 0/0, no sqrt of a negative.
     const V vm_safe = active ? vm : zero + alpha;
@@ -406,7 +410,7 @@ FRETTING_BATCH_TARGET inline typename lanes<Real>::V slip_lanes(
         const M edge_form = main & ~arg2_ok & (m > zero);
         if (any(edge_form)) {
             // xQ - w = m (1 + (cQ + v)/(sQ + S)): no cancellation near the contact edge
-            const V near_edge = m * (one + (sd.cQ + v) / (sd.sQ + S));
+            const V near_edge = m * (one + (sd.cQ_plus_alpha + vm) / (sd.sQ + S));
             A2 = arg2_ok ? A2 : vlog(edge_form ? near_edge / (sd.xQ - wp) : one);
         }
         const V L = vlog1p(main ? (vm_safe + S) / alpha : zero);  // acosh(v/alpha)

@@ -64,12 +64,13 @@ struct slip_side {
     Real xP, xQ, cQ, sP, sQ;  ///< as in zone_slip()
     Real tP, tQ, k;           ///< tanh(p/2), tanh(q/2) and k of the half-angle form
     Real one_minus_tP, one_minus_tQ, cQ_plus_alpha;
+    Real gQ;        ///< the exact gap cQ - alpha to the near edge (slip_frame gp, gm)
     bool nonempty;  ///< sQ > 0: the zone exists
 };
 
 template <class Real>
 slip_side<Real> make_slip_side(const Real& alpha, const Real& xP, const Real& xQ, const Real& cQ,
-                               const Real& sP, const Real& sQ) noexcept {
+                               const Real& sP, const Real& sQ, const Real& gQ) noexcept {
     const Real two(2);
     slip_side<Real> z{};
     z.xP = xP;
@@ -77,6 +78,7 @@ slip_side<Real> make_slip_side(const Real& alpha, const Real& xP, const Real& xQ
     z.cQ = cQ;
     z.sP = sP;
     z.sQ = sQ;
+    z.gQ = gQ;
     z.nonempty = sQ > Real(0) && alpha > Real(0);
     if (z.nonempty) {
         z.tP = two * xP * sP / ((xP + alpha) * (xP + alpha));
@@ -84,7 +86,7 @@ slip_side<Real> make_slip_side(const Real& alpha, const Real& xP, const Real& xQ
         z.k = alpha * (xP + xQ) * (xQ + alpha) / ((xP + alpha) * xQ * sQ);
         z.one_minus_tP = two * alpha / (xP + alpha);
         z.one_minus_tQ = two * alpha / (xQ + alpha);
-        z.cQ_plus_alpha = cQ + alpha;
+        z.cQ_plus_alpha = gQ + two * alpha;  // as zone_slip() forms it
     }
     return z;
 }
@@ -107,8 +109,8 @@ slip_setup<Real> make_slip_setup(const batch_zone<Real>& z, const slip_frame<Rea
     k.frame = fr;
     k.full_slip = !(fr.alpha > Real(0));
     const Real one(1);
-    k.side[0] = make_slip_side(fr.alpha, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp);
-    k.side[1] = make_slip_side(fr.alpha, fr.xp, fr.xm, one - fr.eps, fr.sp, fr.sm);
+    k.side[0] = make_slip_side(fr.alpha, fr.xm, fr.xp, one + fr.eps, fr.sm, fr.sp, fr.gp);
+    k.side[1] = make_slip_side(fr.alpha, fr.xp, fr.xm, one - fr.eps, fr.sp, fr.sm, fr.gm);
     return k;
 }
 
