@@ -3,8 +3,9 @@
 # sanitizer finding aborts (-fno-sanitize-recover=all). Run by .ci/robustness from copies of the
 # seed corpus tests/fuzz/corpus (docs/robustness.md, "Fuzzing"):
 #   fuzz_public_api  the closed-form core in float, double and long double;
-#   fuzz_public_api_fast  the same harness without cycle_fatigue (its slowest entry, which the
-#                    full target covers), built -O2 with UBSan only: the many executions;
+#   fuzz_public_api_fast  the same harness without the fatigue entries (cycle_fatigue and
+#                    contact_cycle, its slowest, which the full target covers), long double for
+#                    one input in eight, built -O2 without sanitizers: the many executions;
 #   fuzz_gsl_routes  the numerical routes of fretting::gsl (slow per call: a time-boxed run).
 # The wider reference of long double is IEEE binary128 (GCC's libquadmath, found next to the
 # GCC installation clang uses).
@@ -29,9 +30,10 @@ target_compile_options(fuzz_public_api PRIVATE ${FRETTING_FUZZ_FLAGS})
 target_link_options(fuzz_public_api PRIVATE ${FRETTING_FUZZ_FLAGS})
 fretting_strict_warnings(fuzz_public_api)
 
-# No ASan (its allocator and shadow memory cost about a third of the rate here): memory errors
-# are the full target's and valgrind's job; UBSan still aborts on undefined behaviour.
-set(FRETTING_FUZZ_FAST_FLAGS -fsanitize=fuzzer,undefined -fno-sanitize-recover=all)
+# Without sanitizers (ASan cost 1.4x of the rate, UBSan 1.25x): memory errors and undefined
+# behaviour are the full target's, the clang ASan + UBSan test build's and valgrind's job; this
+# target checks the invariants at volume.
+set(FRETTING_FUZZ_FAST_FLAGS -fsanitize=fuzzer)
 add_executable(fuzz_public_api_fast fuzz_public_api.cpp)
 target_link_libraries(fuzz_public_api_fast PRIVATE fretting::fretting ${FRETTING_QUADMATH_LIBRARY})
 target_compile_definitions(fuzz_public_api_fast PRIVATE FRETTING_FUZZ_FAST)

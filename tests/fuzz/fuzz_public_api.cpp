@@ -1888,18 +1888,27 @@ void run(int entry, reader& in) {
 }
 
 #if defined(FRETTING_FUZZ_FAST)
-// The fast target (fuzz_public_api_fast): every entry but cycle_fatigue, whose critical-plane
-// searches take about 1 ms per accepted input, 30 times the mean of the others; the full target
-// fuzzes it. Entry 13 of an input is read as entry 14.
-constexpr int entries = 14;
+// The fast target (fuzz_public_api_fast): every entry but the two of the fatigue quantities,
+// cycle_fatigue and its facade contact_cycle, whose critical-plane searches and scans take 1 to
+// 18 ms per accepted input, 30 to 200 times the mean of the others; the full target fuzzes them.
+// The entry is the first byte modulo 13. Long double for one input in eight (bits 5-7 equal to
+// 2) instead of a quarter: its entries took 70 % of the rest of the time (the inverse problems'
+// walks, the contact's crack rule, the cycle); float for 1, 3, 5, double for 0, 4, 6, 7.
+constexpr int entries = 13;
 int entry_of(std::uint8_t first) {
-    const int e = (first & 31) % entries;
-    return e < 13 ? e : e + 1;
+    return (first & 31) % entries;
+}
+int precision_of(std::uint8_t first) {
+    const int v = first >> 5;
+    return v == 2 ? 2 : (v % 2 == 1 ? 1 : 0);
 }
 #else
 constexpr int entries = 15;
 int entry_of(std::uint8_t first) {
     return (first & 31) % entries;
+}
+int precision_of(std::uint8_t first) {
+    return (first >> 5) % 3;
 }
 #endif
 
@@ -1910,7 +1919,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     current = fuzz::trace{};
     const std::uint8_t first = in.byte();
     const int entry = entry_of(first);
-    switch ((first >> 5) % 3) {
+    switch (precision_of(first)) {
         case 0:
             run<double>(entry, in);
             break;
